@@ -199,14 +199,14 @@ class Match:
         """
         stopped = self.referee.stopped
         applied: list[Command] = []
-        for i, command in enumerate(commands):
+        for command in commands:
             cmd = command if isinstance(command, Command) else STOP
             if stopped and cmd is not STOP:
                 if cmd.state != 0 or cmd.kick > 0:
                     self.counters.held_by_referee += 1
                 cmd = STOP
             applied.append(cmd)
-            self.sim.set_command(i, cmd)
+        self.sim.set_commands(applied)
         self.applied = applied
         self.sim.step_decision()
         self.decisions += 1

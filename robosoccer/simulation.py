@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from robosoccer.ball import BallSpec
 from robosoccer.command import STOP, Command
 from robosoccer.physics import kernel, traction
-from robosoccer.physics.world import World
+from robosoccer.physics.world import Bulk, World
 from robosoccer.rates import RatesSpec
 from robosoccer.robot import encoder, handler, motor, pid
 from robosoccer.robot.kinematics import Kinematics
@@ -32,6 +32,9 @@ from robosoccer.robot.spec import RobotSpec
 from robosoccer.units import GRAVITY, RAD_S_TO_RPM
 
 Array = NDArray[np.float64]
+
+_STOP_TARGETS = targets(STOP, RobotSpec().motion)
+"""State 0's wheel targets (they do not depend on the `MotionSpec`)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,38 +97,58 @@ class Simulation:
 
         m = spec.motor
         shape = (n, 3)
-        self.k = np.full(shape, m.back_emf_constant)
+        k = np.full(shape, m.back_emf_constant)
         self.resistance = np.full(shape, m.resistance)
         mu = np.full(shape, spec.wheel.friction_coefficient)
         if noisy:
-            self.k *= 1.0 + rng.normal(0.0, noise.motor_sigma, size=shape)
+            k *= 1.0 + rng.normal(0.0, noise.motor_sigma, size=shape)
             self.resistance *= 1.0 + rng.normal(0.0, noise.motor_sigma, size=shape)
             mu *= np.clip(1.0 + rng.normal(0.0, noise.wheel_friction_sigma, size=shape), 0.5, 1.5)
-        self.load = traction.wheel_loads(self.kinematics.positions, com, spec.mass * GRAVITY)
-        self.friction_limit = mu * self.load
+        load = traction.wheel_loads(self.kinematics.positions, com, spec.mass * GRAVITY)
+        friction_limit = mu * load
         if on_stand is not None:
             # A robot on a stand: wheels turn in the air, nothing touches the floor.
-            self.friction_limit[np.asarray(on_stand, dtype=bool)] = 0.0
-        self.rolling_torque = spec.wheel.rolling_resistance * self.load * spec.wheel.radius
+            friction_limit[np.asarray(on_stand, dtype=bool)] = 0.0
+        self.rolling_torque = spec.wheel.rolling_resistance * load * spec.wheel.radius
         self.com = com
+        self._motor_limits = motor.Limits.from_spec(m, self.rolling_torque)
         positions = self.kinematics.positions
         directions = self.kinematics.directions
-        self._contact_x = np.ascontiguousarray(positions[:, 0] - com[:, 0:1])
-        self._contact_y = np.ascontiguousarray(positions[:, 1] - com[:, 1:2])
-        self._drive_x = np.ascontiguousarray(directions[:, 0])
-        self._drive_y = np.ascontiguousarray(directions[:, 1])
-        self._jitter = np.zeros(shape)
-        self._limit = np.zeros(shape)
-        self._inv_resistance = 1.0 / self.resistance
-        self._motor_limits = motor.Limits.from_spec(m, self.rolling_torque)
-        self._coulomb = np.ascontiguousarray(np.broadcast_to(self._motor_limits.coulomb, shape), dtype=float)
-        self._volts = np.zeros(shape)
+        # Per-wheel constants, packed for the compiled step (rows: `kernel.W_*`); the named
+        # attributes below are views into the block.
+        wc = np.zeros((kernel.WHEEL_CONST_ROWS, *shape))
+        wc[kernel.W_CONTACT_X] = positions[:, 0] - com[:, 0:1]
+        wc[kernel.W_CONTACT_Y] = positions[:, 1] - com[:, 1:2]
+        wc[kernel.W_DRIVE_X] = directions[:, 0]
+        wc[kernel.W_DRIVE_Y] = directions[:, 1]
+        wc[kernel.W_BACK_EMF] = k
+        wc[kernel.W_INV_RESISTANCE] = 1.0 / self.resistance
+        wc[kernel.W_COULOMB] = self._motor_limits.coulomb
+        wc[kernel.W_FRICTION] = friction_limit
+        wc[kernel.W_LOAD] = load
+        self._wheel_const = wc
+        self.k: Array = wc[kernel.W_BACK_EMF]
+        """Back-EMF (= torque) constants, V·s/rad, (n, 3)."""
+        self.load: Array = wc[kernel.W_LOAD]
+        """Normal load on each wheel, N, (n, 3)."""
+        self.friction_limit: Array = wc[kernel.W_FRICTION]
+        """Largest traction force each wheel can get from the floor, N, (n, 3)."""
+        # Per-wheel state the physics step evolves (rows: `kernel.S_*`).
+        ws = np.zeros((kernel.WHEEL_STATE_ROWS, *shape))
+        self._wheel_state = ws
+        self.omega: Array = ws[kernel.S_OMEGA]
+        """Wheel speeds, rad/s, (n, 3)."""
+        self.wheel_angle: Array = ws[kernel.S_ANGLE]
+        """Wheel angles since the start, rad, (n, 3)."""
+        self._volts: Array = ws[kernel.S_VOLTS]
         self._slip_sigma = noise.slip_sigma if noisy else 0.0
-        ball_spec_ = self.ball_spec
-        self._ball_roll = ball_spec_.rolling_resistance * ball_spec_.mass * GRAVITY
+        self._pwm_sigma = noise.pwm_sigma if noisy else 0.0
+        # Standard normals for one control period, drawn in one call in the order the model
+        # uses them: the PWM noise (row 0), then each physics substep's slip jitter.
+        substeps = self.rates.substeps
+        self._noise = np.zeros((1 + substeps, *shape))
+        self._noise_rows = slice(0 if self._pwm_sigma > 0 else 1, 1 + substeps if self._slip_sigma > 0 else 1)
 
-        self.omega = np.zeros(shape)
-        self.wheel_angle = np.zeros(shape)
         self.counts = np.zeros(shape)
         self.measured_rpm = np.zeros(shape)
         self.pwm = np.zeros(shape)
@@ -138,8 +161,7 @@ class Simulation:
         self._bench = np.zeros(n, dtype=bool)
         self._stopping = np.ones(n, dtype=bool)
         self._kicks = np.zeros(n)
-        self._ramp_step = spec.motion.accel_limit_rpm_s / self.rates.control_hz
-        self._pwm_sigma = noise.pwm_sigma if noisy else 0.0
+        self._kicking = False
         self.per_rev = encoder.counts_per_rev(spec.encoder, m.gear_ratio)
         self.kicker = handler.KickerBank(n, spec.kicker)
         self.ir = np.zeros(n, dtype=bool)
@@ -157,7 +179,48 @@ class Simulation:
         self.steps = 0
         self._physics_dt = 1.0 / self.rates.physics_hz
         self._control_dt = 1.0 / self.rates.control_hz
+        self._params = self._pack_params()
+        self._rows_of: Bulk | None = None
+        self._rows = np.zeros(0, dtype=np.int64)
         self._read()
+
+    def _pack_params(self) -> Array:
+        """The scalar inputs of the compiled steps (`kernel.P_*`), SI units."""
+        spec, ball, wheel, hs, lim = self.spec, self.ball_spec, self.spec.wheel, self.spec.handler, self._motor_limits
+        params = np.zeros(kernel.PARAMS)
+        for index, value in (
+            (kernel.P_CURRENT_LIMIT, lim.current),
+            (kernel.P_VISCOUS, lim.viscous),
+            (kernel.P_INV_SPEED_SCALE, lim.inv_speed_scale),
+            (kernel.P_ROLLER_DRAG, wheel.roller_drag),
+            (kernel.P_INV_ROLLER_SCALE, 1.0 / traction.ROLLER_SPEED_SCALE),
+            (kernel.P_WHEEL_RADIUS, wheel.radius),
+            (kernel.P_WHEEL_INERTIA, wheel.inertia),
+            (kernel.P_SLIP_SPEED, wheel.slip_speed),
+            (kernel.P_PHYSICS_DT, self._physics_dt),
+            (kernel.P_BALL_ROLL, ball.rolling_resistance * ball.mass * GRAVITY),
+            (kernel.P_BALL_DRAG, ball.mass * ball.drag),
+            (kernel.P_SEAT_X, self._seat_x),
+            (kernel.P_REACH, hs.reach),
+            (kernel.P_HALF_MOUTH, hs.mouth_width / 2),
+            (kernel.P_IR_RANGE, hs.ir_range),
+            (kernel.P_STIFFNESS, hs.stiffness),
+            (kernel.P_DAMPING, hs.damping),
+            (kernel.P_CAPTURE_FORCE, hs.capture_force),
+            (kernel.P_HOLD_FORCE, hs.hold_force),
+            (kernel.P_SLIP_SIGMA, self._slip_sigma),
+            (kernel.P_CONTROL_DT, self._control_dt),
+            (kernel.P_RAMP_STEP, spec.motion.accel_limit_rpm_s / self.rates.control_hz),
+            (kernel.P_KP, spec.pid.kp),
+            (kernel.P_KI, spec.pid.ki),
+            (kernel.P_KD, spec.pid.kd),
+            (kernel.P_PWM_MAX, spec.motor.pwm_max),
+            (kernel.P_VOLTS_PER_PWM, spec.motor.supply_voltage / spec.motor.pwm_max),
+            (kernel.P_PWM_SIGMA, self._pwm_sigma),
+            (kernel.P_PER_REV, self.per_rev),
+        ):
+            params[index] = value
+        return params
 
     # -- commands -------------------------------------------------------------------------
 
@@ -173,7 +236,23 @@ class Simulation:
         self.handler_on[index] = wheel.handler_on
         self._stopping[index] = command.state == 0
         self._kicks[index] = command.kick
+        self._kicking = bool(self._kicks.any())
         self._bench[index] = False
+
+    def set_commands(self, commands: Sequence[Command]) -> None:
+        """`set_command` for every robot at once (one validated command each, robot order):
+        the same targets, written to the motion layers' arrays in one go per array."""
+        motion = self.spec.motion
+        wheels = [_STOP_TARGETS if command is STOP else targets(command, motion) for command in commands]
+        self.commands = list(commands)
+        self.closed_loop[:] = [w.closed_loop for w in wheels]
+        self.target[:] = [w.value for w in wheels]
+        self.handler_on[:] = [w.handler_on for w in wheels]
+        self._stopping[:] = [command.state == 0 for command in commands]
+        kicks = [command.kick for command in commands]
+        self._kicks[:] = kicks
+        self._kicking = any(kick > 0 for kick in kicks)
+        self._bench[:] = False
 
     def set_wheel_setpoints(self, index: int, rpm: tuple[float, float, float]) -> None:
         """Bench test: bypass robot ``index``'s motion controller and step its wheel PIDs'
@@ -216,9 +295,12 @@ class Simulation:
 
     def step_control(self) -> None:
         """One control period: motion controller, PID and kicker, then the physics substeps."""
+        rows = self._noise_rows
+        if rows.start < rows.stop:
+            self.rng.standard_normal(out=self._noise[rows])
         self._control()
-        for _ in range(self.rates.substeps):
-            self._physics()
+        for substep in range(self.rates.substeps):
+            self._physics(substep)
 
     def step_decision(self) -> None:
         """One decision period (`RatesSpec.controls_per_decision` control periods)."""
@@ -226,29 +308,23 @@ class Simulation:
             self.step_control()
 
     def _control(self) -> None:
-        """One control period, compiled (`robosoccer.physics.kernel.control`): encoders read the
-        wheels; set points move toward their targets along a straight line in wheel-speed space,
-        no wheel faster than `MotionSpec.accel_limit_rpm_s` (a speed-up keeps the wheels in
-        proportion and does not outrun what traction gives the chassis; state 0 stops at once);
-        the incremental PID sets each closed-loop wheel's PWM, open-loop wheels (state 2) take
-        theirs as given; and state 0 "deactivates" a motor once it reads 0 rpm (paper §II.A.1):
-        its accumulated PID output is dropped and the bridge brakes, instead of holding the PWM
-        that balanced the floor while the chassis slid."""
-        dt = self._control_dt
-        gains = self.spec.pid
-        kernel.control(
-            self.wheel_angle, self.counts, self.measured_rpm, self.closed_loop, self.target, self.setpoint,
-            self._stopping, self._bench, self.pid.pwm, self.pid.error, self.pid.integral, self.per_rev, dt,
-            self._ramp_step, gains.kp, gains.ki, gains.kd, self.spec.motor.pwm_max, self.pwm,
+        """One control period, compiled (`robosoccer.physics.kernel.control_period`): encoders
+        read the wheels; set points move toward their targets along a straight line in
+        wheel-speed space, no wheel faster than `MotionSpec.accel_limit_rpm_s` (a speed-up keeps
+        the wheels in proportion and does not outrun what traction gives the chassis; state 0
+        stops at once); the incremental PID sets each closed-loop wheel's PWM, open-loop wheels
+        (state 2) take theirs as given; and state 0 "deactivates" a motor once it reads 0 rpm
+        (paper §II.A.1): its accumulated PID output is dropped and the bridge brakes, instead of
+        holding the PWM that balanced the floor while the chassis slid. Then the PWM noise, the
+        bridge voltages and the kickers' timers; kicks fire here, at control rate."""
+        kernel.control_period(
+            self._wheel_state, self.counts, self.measured_rpm, self.closed_loop, self.target, self.setpoint,
+            self._stopping, self._bench, self.pid.pwm, self.pid.error, self.pid.integral, self._noise[0],
+            self._params, self.pwm, self.kicker.recharge, self.kicker.pause,
         )
-        if self._pwm_sigma > 0:
-            self.pwm += self.rng.normal(0.0, self._pwm_sigma, size=self.pwm.shape)
-        self._volts = motor.volts(self.pwm, self.spec.motor)
-        self.kicker.tick(dt)
-        kicking = np.flatnonzero(self._kicks > 0)
-        if len(kicking):
+        if self._kicking:
             self._read()
-            for i in kicking:
+            for i in np.flatnonzero(self._kicks > 0):
                 self._kick(int(i), float(self._kicks[i]))
 
     def _kick(self, i: int, power: float) -> None:
@@ -268,42 +344,29 @@ class Simulation:
     def _read(self) -> None:
         self.world.read(self.pose, self.velocity, self.ball_position, self.ball_velocity)
 
-    def _physics(self) -> None:
+    def _physics(self, substep: int) -> None:
         """One physics step: bulk read, the compiled wheel/handler/ball arithmetic
-        (`robosoccer.physics.kernel`), bulk write of one net force and torque per body, step."""
-        dt = self._physics_dt
-        self._read()
-        wheel = self.spec.wheel
-        limit = self.friction_limit
-        if self._slip_sigma > 0:
-            self.rng.standard_normal(out=self._jitter)
-            np.multiply(self._jitter, self._slip_sigma, out=self._jitter)
-            np.add(self._jitter, 1.0, out=self._jitter)
-            np.maximum(self._jitter, 0.2, out=self._jitter)
-            np.minimum(self._jitter, 2.0, out=self._jitter)
-            np.multiply(self.friction_limit, self._jitter, out=self._limit)
-            limit = self._limit
-        lim = self._motor_limits
-        kernel.wheels(
-            self.pose, self.velocity, self._contact_x, self._contact_y, self._drive_x, self._drive_y,
-            self.omega, self.wheel_angle, self._volts, self.k, self._inv_resistance, lim.current,
-            self._coulomb, lim.viscous, lim.inv_speed_scale, limit, self.load, wheel.roller_drag,
-            1.0 / traction.ROLLER_SPEED_SCALE, wheel.radius, wheel.inertia, wheel.slip_speed, dt,
-            self._robot_force, self._robot_torque,
+        (`robosoccer.physics.kernel.physics_step`) writing one net force and torque per body
+        straight into pymunk's bulk array, bulk write, step. ``substep``: which of the control
+        period's slip jitters to use."""
+        world = self.world
+        bulk = world.bulk()
+        kernel.physics_step(
+            world.fetch(), self._bulk_rows(bulk), bulk.read_fields, bulk.write_fields, bulk.records, self.pose,
+            self.velocity, self.ball_position, self.ball_velocity, self._wheel_const, self._wheel_state,
+            self._noise[1 + substep], self._params, self.com, self.ball_of, self.handler_on, self.kicker.pause,
+            self._handler_active, self.ir, self._robot_force, self._robot_torque, self._ball_force,
         )
-        ball = self.ball_spec
-        kernel.ball_rolling(self.ball_velocity, self._ball_roll, ball.mass * ball.drag, self._ball_force)
-        hs = self.spec.handler
-        np.logical_and(self.handler_on, self.kicker.handler_free(), out=self._handler_active)
-        kernel.handler(
-            self.pose, self.velocity, self.com, self.ball_position, self.ball_velocity, self.ball_of,
-            self._handler_active, self._seat_x, hs.reach, hs.mouth_width / 2, hs.ir_range, hs.stiffness,
-            hs.damping, hs.capture_force, hs.hold_force, self.ir, self._robot_force, self._robot_torque,
-            self._ball_force,
-        )
-        self.world.apply(self._robot_force, self._robot_torque, self._ball_force)
-        self.world.step(dt)
+        world.push()
+        world.step(self._physics_dt)
         self.steps += 1
+
+    def _bulk_rows(self, bulk: Bulk) -> NDArray[np.int64]:
+        """pymunk rows of the robots, then of the balls (rebuilt when the `Bulk` changes)."""
+        if self._rows_of is not bulk:
+            self._rows = np.concatenate([bulk.robot_rows, bulk.ball_rows])
+            self._rows_of = bulk
+        return self._rows
 
     @property
     def time(self) -> float:

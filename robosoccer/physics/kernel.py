@@ -8,7 +8,14 @@ passed in. numba (a well-kept LLVM JIT for numpy code) is used rather than hand-
 compiles this module on first use and caches the result on disk.
 
 Frames: world frame for poses, velocities and forces; body frame for the constant contact
-offsets (``contact_x/y``, relative to the centre of mass) and drive directions (``drive_x/y``).
+offsets (``contact_x/y``, relative to the centre of mass) and drive directions (``drive_x/y``),
+each (n, 3).
+
+`physics_step` and `control_period` are what `robosoccer.simulation.Simulation` calls: one
+compiled call per physics step and per control period, reading pymunk's bulk body array and
+filling its bulk force array directly. Their many inputs travel packed — per-wheel blocks
+(rows named by the ``W_*`` and ``S_*`` constants below) and one scalar vector (``P_*``) — since
+each argument of a compiled call costs ~50 ns to dispatch.
 """
 
 from __future__ import annotations
@@ -69,8 +76,8 @@ def wheels(
         for j in range(3):
             rx = c * contact_x[i, j] - s * contact_y[i, j]
             ry = s * contact_x[i, j] + c * contact_y[i, j]
-            dx = c * drive_x[j] - s * drive_y[j]
-            dy = s * drive_x[j] + c * drive_y[j]
+            dx = c * drive_x[i, j] - s * drive_y[i, j]
+            dy = s * drive_x[i, j] + c * drive_y[i, j]
             vx = vx0 - w * ry
             vy = vy0 + w * rx
             ground = vx * dx + vy * dy
@@ -222,3 +229,163 @@ def control(
                 pid_pwm[i, j] = 0.0
                 pid_error[i, j] = 0.0
             pwm_out[i, j] = out
+
+
+# Rows of the per-wheel constant block ``wheel_const`` (rows, n, 3).
+W_CONTACT_X, W_CONTACT_Y, W_DRIVE_X, W_DRIVE_Y, W_BACK_EMF, W_INV_RESISTANCE, W_COULOMB, W_FRICTION, W_LOAD = range(9)
+WHEEL_CONST_ROWS = 9
+# Rows of the per-wheel state block ``wheel_state`` (rows, n, 3).
+S_OMEGA, S_ANGLE, S_VOLTS, S_LIMIT = range(4)
+WHEEL_STATE_ROWS = 4
+# Entries of the scalar vector ``params`` (SI units; see `robosoccer.simulation.Simulation`).
+(
+    P_CURRENT_LIMIT, P_VISCOUS, P_INV_SPEED_SCALE, P_ROLLER_DRAG, P_INV_ROLLER_SCALE, P_WHEEL_RADIUS,
+    P_WHEEL_INERTIA, P_SLIP_SPEED, P_PHYSICS_DT, P_BALL_ROLL, P_BALL_DRAG, P_SEAT_X, P_REACH, P_HALF_MOUTH,
+    P_IR_RANGE, P_STIFFNESS, P_DAMPING, P_CAPTURE_FORCE, P_HOLD_FORCE, P_SLIP_SIGMA,
+    P_CONTROL_DT, P_RAMP_STEP, P_KP, P_KI, P_KD, P_PWM_MAX, P_VOLTS_PER_PWM, P_PWM_SIGMA, P_PER_REV,
+) = range(29)
+PARAMS = 29
+
+
+@numba.njit(cache=True)
+def unpack(
+    data: Array, fields: NDArray[np.int64], robot_rows: NDArray[np.int64], ball_rows: NDArray[np.int64],
+    pose: Array, velocity: Array, ball_position: Array, ball_velocity: Array,
+) -> None:
+    """Copy robot poses/velocities and ball positions/velocities out of pymunk's bulk body
+    array ``data`` (rows of `robosoccer.physics.world.World.fetch`; ``fields``: columns of x,
+    angle, vx, ω)."""
+    x, a, v, w = fields[0], fields[1], fields[2], fields[3]
+    for i in range(robot_rows.shape[0]):
+        r = robot_rows[i]
+        pose[i, 0] = data[r, x]
+        pose[i, 1] = data[r, x + 1]
+        pose[i, 2] = data[r, a]
+        velocity[i, 0] = data[r, v]
+        velocity[i, 1] = data[r, v + 1]
+        velocity[i, 2] = data[r, w]
+    for b in range(ball_rows.shape[0]):
+        r = ball_rows[b]
+        ball_position[b, 0] = data[r, x]
+        ball_position[b, 1] = data[r, x + 1]
+        ball_velocity[b, 0] = data[r, v]
+        ball_velocity[b, 1] = data[r, v + 1]
+
+
+@numba.njit(cache=True)
+def physics_step(
+    data: Array,
+    bulk_rows: NDArray[np.int64],
+    read_fields: NDArray[np.int64],
+    write_fields: NDArray[np.int64],
+    records: Array,
+    pose: Array,
+    velocity: Array,
+    ball_position: Array,
+    ball_velocity: Array,
+    wheel_const: Array,
+    wheel_state: Array,
+    slip_noise: Array,
+    params: Array,
+    com: Array,
+    ball_of: NDArray[np.int64],
+    handler_on: NDArray[np.bool_],
+    handler_pause: Array,
+    handler_active: NDArray[np.bool_],
+    ir_out: NDArray[np.bool_],
+    robot_force: Array,
+    robot_torque: Array,
+    ball_force: Array,
+) -> None:
+    """One physics step's arithmetic: read the bodies, the wheels (`wheels`), the balls'
+    rolling resistance (`ball_rolling`), the handlers (`handler`), and the net forces into
+    pymunk's bulk force array ``records``.
+
+    ``bulk_rows``: pymunk rows of the robots, then of the balls. ``slip_noise``: standard
+    normals (n, 3) that jitter each wheel's friction limit by ``1 + P_SLIP_SIGMA · z`` clipped
+    to [0.2, 2] (ignored when the sigma is 0). ``handler_pause``: seconds until a kicker lets
+    its handler pull again (s; the handler runs when on and the pause is over);
+    ``handler_active`` is scratch for that. Nothing is allocated.
+    """
+    n = pose.shape[0]
+    robot_rows = bulk_rows[:n]
+    ball_rows = bulk_rows[n:]
+    unpack(data, read_fields, robot_rows, ball_rows, pose, velocity, ball_position, ball_velocity)
+    p = params
+    friction = wheel_const[W_FRICTION]
+    limit = wheel_state[S_LIMIT]
+    sigma = p[P_SLIP_SIGMA]
+    if sigma > 0.0:
+        for i in range(n):
+            for j in range(3):
+                jitter = min(max(slip_noise[i, j] * sigma + 1.0, 0.2), 2.0)
+                limit[i, j] = friction[i, j] * jitter
+    else:
+        limit = friction
+    wheels(
+        pose, velocity, wheel_const[W_CONTACT_X], wheel_const[W_CONTACT_Y], wheel_const[W_DRIVE_X],
+        wheel_const[W_DRIVE_Y], wheel_state[S_OMEGA], wheel_state[S_ANGLE], wheel_state[S_VOLTS],
+        wheel_const[W_BACK_EMF], wheel_const[W_INV_RESISTANCE], p[P_CURRENT_LIMIT], wheel_const[W_COULOMB],
+        p[P_VISCOUS], p[P_INV_SPEED_SCALE], limit, wheel_const[W_LOAD], p[P_ROLLER_DRAG], p[P_INV_ROLLER_SCALE],
+        p[P_WHEEL_RADIUS], p[P_WHEEL_INERTIA], p[P_SLIP_SPEED], p[P_PHYSICS_DT], robot_force, robot_torque,
+    )
+    ball_rolling(ball_velocity, p[P_BALL_ROLL], p[P_BALL_DRAG], ball_force)
+    for i in range(n):
+        handler_active[i] = handler_on[i] and handler_pause[i] <= 0.0
+    handler(
+        pose, velocity, com, ball_position, ball_velocity, ball_of, handler_active, p[P_SEAT_X], p[P_REACH],
+        p[P_HALF_MOUTH], p[P_IR_RANGE], p[P_STIFFNESS], p[P_DAMPING], p[P_CAPTURE_FORCE], p[P_HOLD_FORCE],
+        ir_out, robot_force, robot_torque, ball_force,
+    )
+    f, t = write_fields[0], write_fields[1]
+    for i in range(n):
+        r = robot_rows[i]
+        records[r, f] = robot_force[i, 0]
+        records[r, f + 1] = robot_force[i, 1]
+        records[r, t] = robot_torque[i]
+    for b in range(ball_rows.shape[0]):
+        r = ball_rows[b]
+        records[r, f] = ball_force[b, 0]
+        records[r, f + 1] = ball_force[b, 1]
+
+
+@numba.njit(cache=True)
+def control_period(
+    wheel_state: Array,
+    counts: Array,
+    measured_rpm: Array,
+    closed_loop: NDArray[np.bool_],
+    target: Array,
+    setpoint: Array,
+    stopping: NDArray[np.bool_],
+    bench: NDArray[np.bool_],
+    pid_pwm: Array,
+    pid_error: Array,
+    pid_integral: Array,
+    pwm_noise: Array,
+    params: Array,
+    pwm_out: Array,
+    recharge: Array,
+    pause: Array,
+) -> None:
+    """One control period: `control`, then PWM noise (``P_PWM_SIGMA`` × the standard normals
+    ``pwm_noise``, when the sigma is > 0), the bridge voltage (`robosoccer.robot.motor.volts`)
+    into ``wheel_state[S_VOLTS]``, and the kickers' timers (`robosoccer.robot.handler.KickerBank.tick`)."""
+    p = params
+    control(
+        wheel_state[S_ANGLE], counts, measured_rpm, closed_loop, target, setpoint, stopping, bench, pid_pwm,
+        pid_error, pid_integral, p[P_PER_REV], p[P_CONTROL_DT], p[P_RAMP_STEP], p[P_KP], p[P_KI], p[P_KD],
+        p[P_PWM_MAX], pwm_out,
+    )
+    sigma = p[P_PWM_SIGMA]
+    pwm_max = p[P_PWM_MAX]
+    volts = wheel_state[S_VOLTS]
+    for i in range(pwm_out.shape[0]):
+        for j in range(3):
+            if sigma > 0.0:
+                pwm_out[i, j] += pwm_noise[i, j] * sigma
+            volts[i, j] = min(max(pwm_out[i, j], -pwm_max), pwm_max) * p[P_VOLTS_PER_PWM]
+    dt = p[P_CONTROL_DT]
+    for i in range(recharge.shape[0]):
+        recharge[i] = max(recharge[i] - dt, 0.0)
+        pause[i] = max(pause[i] - dt, 0.0)

@@ -44,6 +44,7 @@ _POSITION = _READ_LAYOUT[pymunk.batch.BodyFields.POSITION][0]
 _ANGLE = _READ_LAYOUT[pymunk.batch.BodyFields.ANGLE][0]
 _VELOCITY = _READ_LAYOUT[pymunk.batch.BodyFields.VELOCITY][0]
 _ANGULAR_VELOCITY = _READ_LAYOUT[pymunk.batch.BodyFields.ANGULAR_VELOCITY][0]
+_READ_STRIDE = _READ_LAYOUT.float_stride  # a computed property in pymunk: read it once
 _WRITE_FIELDS = pymunk.batch.BodyFields.FORCE | pymunk.batch.BodyFields.TORQUE
 _WRITE_LAYOUT = pymunk.batch.get_body_layout(_WRITE_FIELDS)
 _FORCE = _WRITE_LAYOUT[pymunk.batch.BodyFields.FORCE][0]
@@ -59,11 +60,22 @@ def _as_slice(rows: NDArray[np.intp]) -> slice | NDArray[np.intp]:
 
 
 @dataclass(frozen=True, slots=True)
-class _Rows:
+class Bulk:
+    """Where each body sits in `pymunk.batch`'s bulk arrays, for compiled code that reads and
+    writes them directly (`robosoccer.physics.kernel.physics_step`).
+
+    ``read_fields``: column of x, angle, vx and ω in a row of `World.fetch` (y and vy follow x
+    and vx). ``write_fields``: column of fx and torque in a row of ``records`` (fy follows fx).
+    ``records`` is the force/torque array pymunk reads on `World.push`: fill it in place.
+    """
+
+    robot_rows: NDArray[np.int64]
+    ball_rows: NDArray[np.int64]
     robot_slice: slice | NDArray[np.intp]
     ball_slice: slice | NDArray[np.intp]
+    read_fields: NDArray[np.int64]
+    write_fields: NDArray[np.int64]
     records: Array
-    """Reused (bodies, stride) buffer of the bulk force write."""
 
 
 class World:
@@ -76,7 +88,7 @@ class World:
         self._robots: list[pymunk.Body] = []
         self._com: list[tuple[float, float]] = []
         self._balls: list[pymunk.Body] = []
-        self._row_index: _Rows | None = None
+        self._bulk: Bulk | None = None
         self._read_buffer = pymunk.batch.Buffer()
         self._write_buffer = pymunk.batch.Buffer()
 
@@ -99,7 +111,7 @@ class World:
             shape.elasticity = ROBOT_ELASTICITY
             shape.friction = ROBOT_FRICTION
         self._space.add(body, *shapes)
-        self._row_index = None
+        self._bulk = None
         self._robots.append(body)
         self._com.append(com_offset)
         return len(self._robots) - 1
@@ -112,7 +124,7 @@ class World:
         shape.elasticity = spec.elasticity
         shape.friction = spec.friction
         self._space.add(body, shape)
-        self._row_index = None
+        self._bulk = None
         self._balls.append(body)
         return len(self._balls) - 1
 
@@ -150,52 +162,72 @@ class World:
         """Body-frame centres of mass, (n, 2), m."""
         return np.asarray(self._com, dtype=float).reshape(-1, 2)
 
+    def fetch(self) -> Array:
+        """Every body's position, angle, velocity and angular velocity, one row per body in
+        pymunk's order (see `bulk` for which row and column), read in one C call.
+
+        The array is a view of pymunk's buffer: valid until the next `fetch`."""
+        buffer = self._read_buffer
+        buffer.clear()
+        pymunk.batch.get_space_bodies(self._space, _READ_FIELDS, buffer)
+        return np.frombuffer(buffer.float_buf(), dtype=np.float64).reshape(-1, _READ_STRIDE)
+
+    def push(self) -> None:
+        """Hand pymunk this step's net world-frame force (at the COM) and torque on every
+        body from `bulk().records`, in one C call (the static body's row stays zero)."""
+        self.bulk()
+        pymunk.batch.set_space_bodies(self._space, _WRITE_FIELDS, self._write_buffer)
+
     def read(self, pose: Array, velocity: Array, ball_position: Array, ball_velocity: Array) -> None:
         """Fill robot ``pose`` (n, 3: x, y, angle), ``velocity`` (n, 3: vx, vy, ω of the COM)
         and the balls' ``ball_position`` / ``ball_velocity`` (m, 2), in one bulk read.
 
         Uses `pymunk.batch`: one C call for every body instead of six attribute reads each.
         """
-        rows = self._rows()
-        buffer = self._read_buffer
-        buffer.clear()
-        pymunk.batch.get_space_bodies(self._space, _READ_FIELDS, buffer)
-        data = np.frombuffer(buffer.float_buf(), dtype=np.float64).reshape(-1, _READ_LAYOUT.float_stride)
-        robots = data[rows.robot_slice]
+        bulk = self.bulk()
+        data = self.fetch()
+        robots = data[bulk.robot_slice]
         pose[:, 0:2] = robots[:, _POSITION : _POSITION + 2]
         pose[:, 2] = robots[:, _ANGLE]
         velocity[:, 0:2] = robots[:, _VELOCITY : _VELOCITY + 2]
         velocity[:, 2] = robots[:, _ANGULAR_VELOCITY]
-        balls = data[rows.ball_slice]
+        balls = data[bulk.ball_slice]
         ball_position[:] = balls[:, _POSITION : _POSITION + 2]
         ball_velocity[:] = balls[:, _VELOCITY : _VELOCITY + 2]
 
     def apply(self, robot_force: Array, robot_torque: Array, ball_force: Array) -> None:
         """Set this step's net world-frame force (at the COM) and torque on every body, in one
         bulk write (the static body, which `pymunk.batch` also visits, gets zeros)."""
-        rows = self._rows()
-        records = rows.records
-        records[rows.robot_slice, _FORCE : _FORCE + 2] = robot_force
-        records[rows.robot_slice, _TORQUE] = robot_torque
-        records[rows.ball_slice, _FORCE : _FORCE + 2] = ball_force
-        self._write_buffer.set_float_buf(records.tobytes())
-        pymunk.batch.set_space_bodies(self._space, _WRITE_FIELDS, self._write_buffer)
+        bulk = self.bulk()
+        records = bulk.records
+        records[bulk.robot_slice, _FORCE : _FORCE + 2] = robot_force
+        records[bulk.robot_slice, _TORQUE] = robot_torque
+        records[bulk.ball_slice, _FORCE : _FORCE + 2] = ball_force
+        self.push()
 
-    def _rows(self) -> _Rows:
-        """Which row of pymunk's bulk body order holds each robot and ball (built once)."""
-        if self._row_index is None:
+    def bulk(self) -> Bulk:
+        """Which row of pymunk's bulk body order holds each robot and ball (built once, again
+        after bodies are added). The write buffer is bound to ``records`` here: pymunk reads
+        that numpy array in place, so a step's forces are never copied."""
+        if self._bulk is None:
             buffer = pymunk.batch.Buffer()
             pymunk.batch.get_space_bodies(self._space, pymunk.batch.BodyFields.BODY_ID, buffer)
             ids = list(memoryview(buffer.int_buf()).cast("P"))
             where = {body_id: row for row, body_id in enumerate(ids)}
-            robots = np.array([where[b.id] for b in self._robots], dtype=np.intp)
-            balls = np.array([where[b.id] for b in self._balls], dtype=np.intp)
-            self._row_index = _Rows(
-                robot_slice=_as_slice(robots),
-                ball_slice=_as_slice(balls),
-                records=np.zeros((len(ids), _WRITE_LAYOUT.float_stride)),
+            robots = np.array([where[b.id] for b in self._robots], dtype=np.int64)
+            balls = np.array([where[b.id] for b in self._balls], dtype=np.int64)
+            records = np.zeros((len(ids), _WRITE_LAYOUT.float_stride))
+            self._write_buffer.set_float_buf(records)
+            self._bulk = Bulk(
+                robot_rows=robots,
+                ball_rows=balls,
+                robot_slice=_as_slice(robots.astype(np.intp)),
+                ball_slice=_as_slice(balls.astype(np.intp)),
+                read_fields=np.array([_POSITION, _ANGLE, _VELOCITY, _ANGULAR_VELOCITY], dtype=np.int64),
+                write_fields=np.array([_FORCE, _TORQUE], dtype=np.int64),
+                records=records,
             )
-        return self._row_index
+        return self._bulk
 
     def step(self, dt: float) -> None:
         """Advance the space by ``dt`` seconds (forces are cleared afterwards by pymunk)."""

@@ -51,7 +51,7 @@ def test_kernel_wheels_match_the_reference_functions() -> None:
     limits = motor.Limits.from_spec(spec.motor, rolling)
     kernel.wheels(
         pose, velocity, np.ascontiguousarray(bx), np.ascontiguousarray(by),
-        np.ascontiguousarray(kin.directions[:, 0]), np.ascontiguousarray(kin.directions[:, 1]),
+        np.tile(kin.directions[:, 0], (n, 1)), np.tile(kin.directions[:, 1], (n, 1)),
         omega_k, angle_k, motor.volts(pwm, spec.motor), k, 1.0 / resistance, limits.current,
         np.ascontiguousarray(limits.coulomb), limits.viscous, limits.inv_speed_scale, limit, load,
         w.roller_drag, 1 / traction.ROLLER_SPEED_SCALE, w.radius, w.inertia, w.slip_speed, dt, force, torque,

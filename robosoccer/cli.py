@@ -185,6 +185,7 @@ def _link_config(args: argparse.Namespace) -> LinkConfig:
             connect=tuple(args.connect),
             match_id=args.match_id,
             join_timeout=args.wait,
+            latency=args.latency,
         )
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
@@ -410,6 +411,15 @@ def build_parser() -> argparse.ArgumentParser:
         default=DEFAULT_DEADLINE_S,
         metavar="S",
         help=f"lockstep: wall seconds to wait for each decision's commands (default {DEFAULT_DEADLINE_S:g})",
+    )
+    link.add_argument(
+        "--latency",
+        type=int,
+        choices=(0, 1),
+        default=1,
+        metavar="N",
+        help="lockstep: decisions until a command acts; 1 (default) overlaps the controllers' thinking "
+        "with the physics, as on the real robot; 0 waits for them every decision",
     )
     link.add_argument(
         "--watchdog",

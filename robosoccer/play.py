@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 import strategies
+from robosoccer.command import STOP, Command
 from robosoccer.game import Event
 from robosoccer.match import Match, command_fields
 from robosoccer.match_config import MatchConfig
@@ -84,7 +85,9 @@ def run_match(
 
     ``link`` says how the main controllers are reached (default: called in this process, the
     fast path; `LinkConfig` for zenoh, spawned processes, real time). The record does not depend
-    on the link: with every controller answering in time it is byte-identical. Wall time (and
+    on the link: with every controller answering in time it is byte-identical. In lockstep with
+    `LinkConfig.latency` 1 (the default) each decision's commands act in the next decision
+    period, so the exchange with the controllers overlaps the physics (see `robosoccer.transport.link`). Wall time (and
     so the real-time factor) counts the match itself, not the controllers' start-up.
     """
     specs = {"cyan": cyan or config.cyan, "magenta": magenta or config.magenta}
@@ -100,7 +103,7 @@ def run_match(
         controllers.start()
         started = time.perf_counter()
         with RecordWriter(path, overwrite=True) as writer:
-            writer.header(seed, config.to_dict(), strategies=specs, duration=duration)
+            writer.header(seed, config.to_dict(), strategies=specs, duration=duration, latency=link_config.latency)
             writer.state(world_state(match))
             logged = 0
 
@@ -118,15 +121,26 @@ def run_match(
                 if progress is not None:
                     progress(match)
 
-            pending = False
-            while not match.done and match.time < limit - 1e-9:
-                controllers.request(match.observe())
+            if link_config.realtime or link_config.latency == 0:
+                pending = False
+                while not match.done and match.time < limit - 1e-9:
+                    controllers.request(match.observe())
+                    if pending:
+                        book()
+                    match.advance(controllers.collect())
+                    pending = True
                 if pending:
                     book()
-                match.advance(controllers.collect())
-                pending = True
-            if pending:
-                book()
+            else:
+                # Overlapped lockstep: decision k's physics runs on the commands decided from
+                # sense k-1 while the controllers think about sense k (one decision of latency,
+                # as on the real robot; the first period holds everyone in state 0).
+                held: list[Command] = [STOP] * len(match.robots)
+                while not match.done and match.time < limit - 1e-9:
+                    controllers.request(match.observe())
+                    match.advance(held)
+                    book()
+                    held = controllers.collect()
             writer.state(world_state(match))
             summary = {"score": list(match.state.score), "sim_seconds": match.time, "decisions": match.decisions}
             writer.finish(summary)

@@ -65,9 +65,16 @@ class LinkConfig:
     """The key namespace (default: the match name)."""
     join_timeout: float = DEFAULT_JOIN_TIMEOUT_S
     resend: float = DEFAULT_RESEND_S
+    latency: int = 1
+    """Lockstep: decision periods between a sense and the period its command acts in. 1 (the
+    default): the robot acts on the previous decision, as the real robot does, and the exchange
+    with the controllers runs while the physics steps (the overlapped lockstep); 0: a command
+    acts in the period of its own sense, the simulator idle while the controllers think.
+    Real time ignores it (commands act when they arrive)."""
 
     def __post_init__(self) -> None:
         require(self.transport in TRANSPORTS, f"transport must be one of {TRANSPORTS}, got {self.transport!r}")
+        require(self.latency in (0, 1), f"latency must be 0 or 1 decisions, got {self.latency!r}")
         for name in ("deadline", "watchdog", "join_timeout", "resend"):
             value = getattr(self, name)
             require(isinstance(value, int | float) and math.isfinite(value) and value > 0, f"{name} must be > 0")

@@ -1,19 +1,19 @@
 """`Link`: how the match loop reaches the robots' main controllers, and the local fast path.
 
-The headless runner (`robosoccer.play.run_match`) drives every link the same way, once per
-decision:
+The headless runner (`robosoccer.play.run_match`) drives every link the same way. In the
+default overlapped lockstep (`LinkConfig.latency` 1), once per decision k:
 
-    request(senses)   phase *sense* done: hand each main controller its `Sense` (zenoh: publish)
-    ...               the runner books the previous decision meanwhile (record, viewers)
-    collect()         phase *decide*: every robot's command through its motion input
+    request(senses)   phase *sense* done: hand each main controller its `Sense` k (zenoh: publish)
+    advance           the physics of period k runs on the commands decided from sense k-1
+    book              the runner records period k and publishes it (referee, viewers)
+    collect()         phase *decide*: every robot's command for sense k through its motion input
                       (fresh, else the last one, else the watchdog's state 0) → `Match.decide`
-    after_tick(evts)  after *act*/*referee*: publish referee state and world (zenoh only)
+    after_tick(evts)  (inside book) publish referee state and world (zenoh only)
 
-The split of *request* and *collect* is also what an overlapped lockstep needs (NOTES: the way
-past ~23× with many processes): a runner that lets robots act on the previous decision, as a
-real robot does, calls ``request(observe())``, then ``advance`` with the commands it collected
-the decision before, then ``collect()`` — the controllers decide while the physics runs.
-
+So the controllers think while the physics steps, and a robot acts on the previous decision, as
+the real robot does (its main controller's command arrives after the frame it was computed
+from). With latency 0 the runner calls ``collect()`` before ``advance`` and books the previous
+period while the controllers think; with real time the wall clock paces it.
 `LocalLink` calls the strategies in this process; `robosoccer.transport.zenoh_link.ZenohLink`
 goes over zenoh. Both run the same `MotionInput` per robot and `Match.decide`, so for the same
 commands they apply the same commands and write the same record. No zenoh in this module.

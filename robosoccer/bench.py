@@ -8,14 +8,17 @@ Figures (stable names in ``--json``):
 
 - ``pymunk_step_us``: a bare ``space.step()`` of the 5v5 scene (robots, ball, walls, posts),
   no controllers — the floor our overhead sits on;
-- ``engine_step_us``: a whole 5v5 match (strategies, sensing, motion layers, physics, referee,
-  record) per physics step; ``engine_to_pymunk`` their ratio;
+- ``engine_step_us``: the simulator's work in a 5v5 match (sensing, motion layers, physics,
+  referee) per physics step, the strategies' own time left out; ``engine_to_pymunk`` its
+  ratio to the bare step; ``match_step_us`` the same with the baseline strategies included;
 - ``rtf_<match>_local``: real-time factor (simulated s per wall s) of headless matches;
-- ``rtf_5v5_zenoh`` / ``rtf_5v5_zenoh_spawn``: the same over the zenoh link in lockstep;
+- ``rtf_5v5_zenoh`` / ``rtf_5v5_zenoh_spawn``: the same over the zenoh link in the overlapped
+  lockstep (controllers in this process / one process each); ``rtf_5v5_zenoh_spawn_naive``
+  with ``latency=0``, the simulator waiting for the controllers every decision;
 - ``env_steps_per_s``: PettingZoo parallel env steps per second, 3v3, random actions;
 - ``peak_rss_mb_5v5``: peak resident memory of a process playing a 5v5 match;
-- ``us_per_robot_decision_<match>``: wall µs per robot per decision (constant cost per robot
-  means this stays flat from 5v5 to 11v11).
+- ``us_per_robot_decision_<match>``: engine µs per robot per decision (constant cost per
+  robot means this stays flat from 5v5 to 11v11).
 """
 
 from __future__ import annotations
@@ -90,8 +93,22 @@ def pymunk_step_us(steps: int) -> float:
     return _time(run) / steps * 1e6
 
 
-def match_run(name: str, seconds: float, warmup: float = 2.0) -> tuple[float, float, int, int]:
-    """(wall s, sim s, physics steps, robot decisions) of ``seconds`` of a match after warm-up."""
+@dataclass(frozen=True, slots=True)
+class MatchTiming:
+    """Wall time of a stretch of a match (strategies called in process), split by phase."""
+
+    wall: float
+    """Everything, s."""
+    engine: float
+    """Phases *sense* and *act*/*referee*/*restart* (`Match.observe`, `Match.advance`): the
+    simulator's own work, without the strategies, s."""
+    sim_seconds: float
+    physics_steps: int
+    robot_decisions: int
+
+
+def match_run(name: str, seconds: float, warmup: float = 2.0) -> MatchTiming:
+    """Time ``seconds`` of a match (team vs chaser, after ``warmup`` s), phase by phase."""
     import strategies
     from robosoccer.match import Match
 
@@ -103,15 +120,23 @@ def match_run(name: str, seconds: float, warmup: float = 2.0) -> tuple[float, fl
         strategy.reset(match.info(robot), match.strategy_rng(i))
         controllers.append(strategy.decide)
 
-    def play(until: float) -> None:
-        while match.time < until - 1e-9 and not match.done:
-            match.advance(match.decide(controllers, match.observe()))
-
-    play(warmup)
+    while match.time < warmup - 1e-9 and not match.done:
+        match.advance(match.decide(controllers, match.observe()))
     start_sim, start_steps, start_decisions = match.time, match.sim.steps, match.decisions
-    wall = _time(lambda: play(warmup + seconds))
+    clock = time.perf_counter
+    engine = 0.0
+    started = clock()
+    while match.time < warmup + seconds - 1e-9 and not match.done:
+        t0 = clock()
+        senses = match.observe()
+        t1 = clock()
+        commands = match.decide(controllers, senses)
+        t2 = clock()
+        match.advance(commands)
+        engine += (t1 - t0) + (clock() - t2)
+    wall = clock() - started
     decisions = (match.decisions - start_decisions) * len(match.robots)
-    return wall, match.time - start_sim, match.sim.steps - start_steps, decisions
+    return MatchTiming(wall, engine, match.time - start_sim, match.sim.steps - start_steps, decisions)
 
 
 def run_match_rtf(name: str, seconds: float, **kwargs: Any) -> float:
@@ -173,36 +198,41 @@ def bench(quick: bool = False, progress: Callable[[str], None] | None = None) ->
     note("bare pymunk step")
     figures["pymunk_step_us"] = _figure("pymunk_step_us", "µs", [pymunk_step_us(3000) for _ in range(reps)])
     note("engine per physics step (5v5)")
-    engine = []
+    engine, whole = [], []
     per_robot: dict[str, list[float]] = {"5v5": [], "11v11": []}
     for _ in range(reps):
-        wall, _sim, steps, decisions = match_run("5v5", seconds / 2)
-        engine.append(wall / steps * 1e6)
-        per_robot["5v5"].append(wall / decisions * 1e6)
+        run = match_run("5v5", seconds / 2)
+        engine.append(run.engine / run.physics_steps * 1e6)
+        whole.append(run.wall / run.physics_steps * 1e6)
+        per_robot["5v5"].append(run.engine / run.robot_decisions * 1e6)
     figures["engine_step_us"] = _figure(
-        "engine_step_us", "µs", engine, "strategies, sensing, motion layers, referee amortised"
+        "engine_step_us", "µs", engine, "motion layers, physics, sensing, referee amortised; no strategies"
     )
     ratio = [e / figures["pymunk_step_us"].median for e in engine]
     figures["engine_to_pymunk"] = _figure("engine_to_pymunk", "×", ratio)
+    figures["match_step_us"] = _figure("match_step_us", "µs", whole, "engine + the baseline strategies in process")
     for name in ("1v1", "3v3", "5v5", "11v11"):
         note(f"real-time factor {name} (local)")
         figures[f"rtf_{name}_local"] = _figure(
             f"rtf_{name}_local", "× real time", [run_match_rtf(name, seconds) for _ in range(reps)]
         )
     for _ in range(reps):
-        wall, _sim, _steps, decisions = match_run("11v11", seconds / 2)
-        per_robot["11v11"].append(wall / decisions * 1e6)
+        run = match_run("11v11", seconds / 2)
+        per_robot["11v11"].append(run.engine / run.robot_decisions * 1e6)
     for name, values in per_robot.items():
-        figures[f"us_per_robot_decision_{name}"] = _figure(f"us_per_robot_decision_{name}", "µs", values)
+        figures[f"us_per_robot_decision_{name}"] = _figure(
+            f"us_per_robot_decision_{name}", "µs", values, "engine µs per robot per decision"
+        )
     from robosoccer.transport.config import LinkConfig
 
-    for label, link in (
-        ("rtf_5v5_zenoh", LinkConfig(transport="zenoh")),
-        ("rtf_5v5_zenoh_spawn", LinkConfig(transport="zenoh", spawn=True)),
+    for label, link, what in (
+        ("rtf_5v5_zenoh", LinkConfig(transport="zenoh"), "overlapped lockstep, controllers in process"),
+        ("rtf_5v5_zenoh_spawn", LinkConfig(transport="zenoh", spawn=True), "overlapped lockstep, 10 processes"),
+        ("rtf_5v5_zenoh_spawn_naive", LinkConfig(transport="zenoh", spawn=True, latency=0), "naive lockstep"),
     ):
-        note(f"real-time factor 5v5 over zenoh{' with spawned strategies' if link.spawn else ''}")
+        note(f"real-time factor 5v5 over zenoh: {what}")
         values = [run_match_rtf("5v5", seconds, link=link) for _ in range(max(2, reps - 2))]
-        figures[label] = _figure(label, "× real time", values, "lockstep; process start-up not counted")
+        figures[label] = _figure(label, "× real time", values, f"{what}; process start-up not counted")
     note("PettingZoo env steps per second (3v3, random actions)")
     try:
         figures["env_steps_per_s"] = _figure(

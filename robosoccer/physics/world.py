@@ -51,6 +51,42 @@ _FORCE = _WRITE_LAYOUT[pymunk.batch.BodyFields.FORCE][0]
 _TORQUE = _WRITE_LAYOUT[pymunk.batch.BodyFields.TORQUE][0]
 
 
+class _Channel:
+    """One bulk transfer between chipmunk and a numpy array, with no copy and no allocation.
+
+    `pymunk.batch.get_space_bodies` / `set_space_bodies` cost ~1.2 µs a call, mostly building
+    their C argument struct and a view of the result; a physics step needs both. This makes the
+    struct once, bound to a numpy array, and calls the same C iterator pymunk's functions call
+    (``pmSpaceBody[GS]etIteratorFuncBatched``), ~0.4 µs. It relies on pymunk.batch's cffi
+    module (``ffi``, ``lib``) and ``Space._space``; `tests/robot/test_world.py` checks it against
+    the public functions. A read array keeps one spare record: chipmunk's array grows (realloc)
+    when a push fills it, which must never happen to numpy's memory.
+    """
+
+    def __init__(self, space: pymunk.Space, fields: pymunk.batch.BodyFields, array: Array, setter: bool) -> None:
+        ffi, lib = pymunk.batch.ffi, pymunk.batch.lib
+        self._space = space._space  # the cpSpace*; the pymunk.Space outlives the World's channels
+        self._cdata = ffi.from_buffer("cpFloat[]", array)  # keeps `array` exported and alive
+        self._floats = ffi.new("pmFloatArray *")
+        self._floats.arr = self._cdata
+        self._floats.max = array.size
+        self._floats.num = 0
+        self._ints = ffi.new("pmIntArray *")
+        self._data = ffi.new("pmBatchedData *")
+        self._data.fields = fields.value
+        self._data.floatArray = self._floats
+        self._data.intArray = self._ints
+        name = "pmSpaceBodySetIteratorFuncBatched" if setter else "pmSpaceBodyGetIteratorFuncBatched"
+        self._iterate = ffi.addressof(lib, name)
+        self._each_body = lib.cpSpaceEachBody
+        self.array = array
+
+    def run(self) -> None:
+        """Read every body into ``array`` (a getter) or set every body from it (a setter)."""
+        self._floats.num = 0
+        self._each_body(self._space, self._iterate, self._data)
+
+
 def _as_slice(rows: NDArray[np.intp]) -> slice | NDArray[np.intp]:
     """A slice when ``rows`` are consecutive (the usual case: bodies in the order added), so
     bulk reads take a view instead of a gathered copy; the index array otherwise."""
@@ -64,9 +100,9 @@ class Bulk:
     """Where each body sits in `pymunk.batch`'s bulk arrays, for compiled code that reads and
     writes them directly (`robosoccer.physics.kernel.physics_step`).
 
-    ``read_fields``: column of x, angle, vx and ω in a row of `World.fetch` (y and vy follow x
-    and vx). ``write_fields``: column of fx and torque in a row of ``records`` (fy follows fx).
-    ``records`` is the force/torque array pymunk reads on `World.push`: fill it in place.
+    ``read_fields``: column of x, angle, vx and ω in a row of ``state`` (y and vy follow x and
+    vx), the array `World.fetch` fills. ``write_fields``: column of fx and torque in a row of
+    ``records`` (fy follows fx), the array `World.push` hands pymunk: fill it in place.
     """
 
     robot_rows: NDArray[np.int64]
@@ -75,7 +111,10 @@ class Bulk:
     ball_slice: slice | NDArray[np.intp]
     read_fields: NDArray[np.int64]
     write_fields: NDArray[np.int64]
+    state: Array
     records: Array
+    reader: _Channel
+    writer: _Channel
 
 
 class World:
@@ -89,8 +128,6 @@ class World:
         self._com: list[tuple[float, float]] = []
         self._balls: list[pymunk.Body] = []
         self._bulk: Bulk | None = None
-        self._read_buffer = pymunk.batch.Buffer()
-        self._write_buffer = pymunk.batch.Buffer()
 
     # -- building -------------------------------------------------------------------------
 
@@ -164,19 +201,16 @@ class World:
 
     def fetch(self) -> Array:
         """Every body's position, angle, velocity and angular velocity, one row per body in
-        pymunk's order (see `bulk` for which row and column), read in one C call.
-
-        The array is a view of pymunk's buffer: valid until the next `fetch`."""
-        buffer = self._read_buffer
-        buffer.clear()
-        pymunk.batch.get_space_bodies(self._space, _READ_FIELDS, buffer)
-        return np.frombuffer(buffer.float_buf(), dtype=np.float64).reshape(-1, _READ_STRIDE)
+        pymunk's order (see `bulk` for which row and column), read in one C call into
+        `Bulk.state` (which is returned; the same array every time)."""
+        bulk = self.bulk()
+        bulk.reader.run()
+        return bulk.state
 
     def push(self) -> None:
         """Hand pymunk this step's net world-frame force (at the COM) and torque on every
-        body from `bulk().records`, in one C call (the static body's row stays zero)."""
-        self.bulk()
-        pymunk.batch.set_space_bodies(self._space, _WRITE_FIELDS, self._write_buffer)
+        body from `Bulk.records`, in one C call (the static body's row stays zero)."""
+        self.bulk().writer.run()
 
     def read(self, pose: Array, velocity: Array, ball_position: Array, ball_velocity: Array) -> None:
         """Fill robot ``pose`` (n, 3: x, y, angle), ``velocity`` (n, 3: vx, vy, ω of the COM)
@@ -206,9 +240,8 @@ class World:
         self.push()
 
     def bulk(self) -> Bulk:
-        """Which row of pymunk's bulk body order holds each robot and ball (built once, again
-        after bodies are added). The write buffer is bound to ``records`` here: pymunk reads
-        that numpy array in place, so a step's forces are never copied."""
+        """Which row of pymunk's bulk body order holds each robot and ball, and the arrays bulk
+        reads and writes go through (built once, again after bodies are added)."""
         if self._bulk is None:
             buffer = pymunk.batch.Buffer()
             pymunk.batch.get_space_bodies(self._space, pymunk.batch.BodyFields.BODY_ID, buffer)
@@ -216,8 +249,8 @@ class World:
             where = {body_id: row for row, body_id in enumerate(ids)}
             robots = np.array([where[b.id] for b in self._robots], dtype=np.int64)
             balls = np.array([where[b.id] for b in self._balls], dtype=np.int64)
+            state = np.zeros((len(ids) + 1, _READ_STRIDE))  # + the spare record (see _Channel)
             records = np.zeros((len(ids), _WRITE_LAYOUT.float_stride))
-            self._write_buffer.set_float_buf(records)
             self._bulk = Bulk(
                 robot_rows=robots,
                 ball_rows=balls,
@@ -225,7 +258,10 @@ class World:
                 ball_slice=_as_slice(balls.astype(np.intp)),
                 read_fields=np.array([_POSITION, _ANGLE, _VELOCITY, _ANGULAR_VELOCITY], dtype=np.int64),
                 write_fields=np.array([_FORCE, _TORQUE], dtype=np.int64),
+                state=state,
                 records=records,
+                reader=_Channel(self._space, _READ_FIELDS, state, setter=False),
+                writer=_Channel(self._space, _WRITE_FIELDS, records, setter=True),
             )
         return self._bulk
 

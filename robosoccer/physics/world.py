@@ -64,7 +64,7 @@ class _Channel:
     """
 
     def __init__(self, space: pymunk.Space, fields: pymunk.batch.BodyFields, array: Array, setter: bool) -> None:
-        ffi, lib = pymunk.batch.ffi, pymunk.batch.lib
+        ffi, lib = pymunk.batch.ffi, pymunk.batch.lib  # type: ignore[attr-defined]  # pymunk.batch imports them from its cffi module
         self._space = space._space  # the cpSpace*; the pymunk.Space outlives the World's channels
         self._cdata = ffi.from_buffer("cpFloat[]", array)  # keeps `array` exported and alive
         self._floats = ffi.new("pmFloatArray *")

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -30,7 +31,7 @@ from robosoccer.game import Event, GameState, PlayMode, RobotView, Snapshot, Tea
 from robosoccer.match_config import MatchConfig
 from robosoccer.pitch import wall_segments
 from robosoccer.sense import MatchInfo, RefereeView, Sense
-from robosoccer.sensing import PERCEPTIONS, Perception, RobotTruth
+from robosoccer.sensing import PERCEPTIONS, Perception
 from robosoccer.simulation import RobotPlacement, Simulation
 from robosoccer.view import RobotFrame, WorldView
 
@@ -175,21 +176,28 @@ class Match:
     def observe(self) -> list[Sense]:
         """Phase *sense*: one `Sense` per robot, in `robots` order."""
         sim = self.sim
-        truths = [
-            RobotTruth(
-                r.team.value,
-                r.number,
-                float(sim.pose[i, 0]),
-                float(sim.pose[i, 1]),
-                float(sim.pose[i, 2]),
-                bool(sim.ir[i]),
-            )
-            for i, r in enumerate(self.robots)
-        ]
-        forward = {t.value: attack_direction(t, self.state.half) > 0 for t in (Team.CYAN, Team.MAGENTA)}
-        views = {t.value: self._referee_view(t, forward[t.value]) for t in (Team.CYAN, Team.MAGENTA)}
-        ball = (float(sim.ball_position[0, 0]), float(sim.ball_position[0, 1]))
-        return self.perception.sense_all(self.time, truths, ball, forward, views)
+        half = self.state.half
+        forward: dict[str, bool] = {}
+        views: dict[str, RefereeView] = {}
+        for team in (Team.CYAN, Team.MAGENTA):
+            name = team.value
+            forward[name] = attack_direction(team, half) > 0
+            views[name] = self._referee_view(team, forward[name])
+        bx, by = sim.ball_position[0].tolist()
+        return self.perception.sense(
+            self.time,
+            self._sense_ids,
+            sim.pose.tolist(),
+            sim.ir.tolist(),
+            (bx, by),
+            attacks_positive_x=forward,
+            referee=views,
+        )
+
+    @cached_property
+    def _sense_ids(self) -> tuple[tuple[str, int], ...]:
+        """Each robot's (team name, number) in `robots` order: who is who for sensing."""
+        return tuple((r.team.value, r.number) for r in self.robots)
 
     def advance(self, commands: Sequence[Command | None]) -> list[Event]:
         """Phases *hold*, *act*, *referee* and *restart* for one decision period.

@@ -5,21 +5,62 @@ paper's pan/tilt camera: the ball is seen only within the head's field of regard
 when no robot stands in the line of sight; noisy bearing and distance; a noisy compass and
 self-localisation; opponents seen like the ball). Noise comes from the generator handed in.
 
-Team frame: each team attacks +x (see `robosoccer.sense`). `to_team_frame` is the one place
-that turns world coordinates into a team's.
+Team frame: each team attacks +x (see `robosoccer.sense`). `to_team_frame` and
+`angle_to_team_frame` define how world coordinates become a team's; `Perception.sense` does the
+same arithmetic inline, for speed.
+
+`Perception.sense` is the match's hot path (every robot, every decision), so it works on plain
+Python floats (``pose.tolist()``), builds what a whole team shares once, and takes all of a
+decision's noise in one draw; its output is the same, bit for bit, as the straightforward
+per-robot computation.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import inspect
 import math
-from collections.abc import Sequence
+import operator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 import numpy as np
-from numpy.typing import NDArray
 
 from robosoccer.config import require
 from robosoccer.sense import BallView, MateView, OpponentView, RefereeView, Sense
+
+TAU = 2.0 * math.pi
+"""A full turn, rad."""
+
+_T = TypeVar("_T")
+
+
+def slot_constructor(cls: type[_T]) -> Callable[..., _T]:
+    """A faster ``cls(*values)`` for a frozen slots dataclass whose fields are all plain init
+    fields and that has no ``__post_init__``: it fills the slots through their descriptors
+    rather than the frozen ``__init__``'s ``object.__setattr__`` calls, at about half the cost.
+    The object is the same, field by field. Arguments are positional, in field order."""
+    names = [f.name for f in dataclasses.fields(cls)]  # type: ignore[arg-type]
+    require(
+        "__slots__" in cls.__dict__
+        and not hasattr(cls, "__post_init__")
+        and list(inspect.signature(cls).parameters) == names,
+        f"{cls.__name__} must be a slots dataclass taking just its fields, without __post_init__",
+    )
+    scope: dict[str, Any] = {"_new": object.__new__, "_cls": cls}
+    scope.update({f"_set_{name}": cls.__dict__[name].__set__ for name in names})
+    body = "".join(f"    _set_{name}(obj, {name})\n" for name in names)
+    exec(f"def make({', '.join(names)}):\n    obj = _new(_cls)\n{body}    return obj\n", scope)
+    make: Callable[..., _T] = scope["make"]
+    make.__doc__ = f"``{cls.__name__}(*values)``, faster (see `slot_constructor`)."
+    return make
+
+
+_sense = slot_constructor(Sense)
+_ball_view = slot_constructor(BallView)
+_mate_view = slot_constructor(MateView)
+_opponent_view = slot_constructor(OpponentView)
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,11 +133,57 @@ def to_team_frame(x: float, y: float, attacks_positive_x: bool) -> tuple[float, 
 def angle_to_team_frame(angle: float, attacks_positive_x: bool) -> float:
     """World → team frame for a direction, wrapped to [-π, π)."""
     a = angle if attacks_positive_x else angle + math.pi
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
+    return (a + math.pi) % TAU - math.pi
+
+
+def _picker(indices: Sequence[int]) -> Callable[[Sequence[_T]], tuple[_T, ...]]:
+    """A function taking ``items`` to ``tuple(items[i] for i in indices)``, fast."""
+    if len(indices) >= 2:
+        return operator.itemgetter(*indices)
+    if indices:
+        k = indices[0]
+        return lambda items: (items[k],)
+    return lambda items: ()
+
+
+@dataclass(frozen=True, slots=True)
+class _Roster:
+    """Who is who among the robots being sensed, derived once from their (team, number) list.
+
+    Indices are positions in the robots' order (the order of ``poses`` in `Perception.sense`).
+    """
+
+    ids: tuple[tuple[str, int], ...]
+    """(team name, number) of each robot."""
+    mates: tuple[Callable[[Sequence[MateView]], tuple[MateView, ...]], ...]
+    """Per robot: picks, from one `MateView` per robot, those of its team's robots with another
+    number, in robots' order."""
+    opponents: tuple[tuple[int, ...], ...]
+    """Per robot: the robots of the other teams, in robots' order."""
+    rivals: dict[str, Callable[[Sequence[Sequence[float]]], tuple[Sequence[float], ...]]]
+    """Per team name: picks, from one entry per robot, those of the robots of the other teams."""
+
+    @staticmethod
+    def of(ids: Sequence[tuple[str, int]]) -> _Roster:
+        ids = tuple(ids)
+        mates = tuple(
+            _picker([j for j, (team, number) in enumerate(ids) if team == own_team and number != own_number])
+            for own_team, own_number in ids
+        )
+        opponents = tuple(tuple(j for j, (team, _) in enumerate(ids) if team != own_team) for own_team, _ in ids)
+        rivals: dict[str, Callable[[Sequence[Sequence[float]]], tuple[Sequence[float], ...]]] = {
+            own_team: _picker(seen) for (own_team, _), seen in zip(ids, opponents, strict=True)
+        }
+        return _Roster(ids, mates, opponents, rivals)
 
 
 class Perception:
-    """Per-robot sensing with memory (last time and place the ball was seen)."""
+    """Per-robot sensing with memory (last time and place the ball was seen).
+
+    Noise comes from ``rng`` in a fixed order: for each robot its position (x, y) and compass;
+    then for each robot, the ball's distance and bearing if it sees the ball, followed by the
+    position (x, y) of each opponent it sees. A spread of 0 draws nothing.
+    """
 
     def __init__(self, spec: PerceptionSpec, robot_radius: float, rng: np.random.Generator, n_robots: int) -> None:
         self.spec = spec
@@ -104,6 +191,15 @@ class Perception:
         self.rng = rng
         self.last_ball: list[tuple[float, float] | None] = [None] * n_robots
         self.last_seen: list[float] = [-math.inf] * n_robots
+        self.everything_seen = spec.range == math.inf and spec.field_of_regard_deg >= 360.0 and not spec.occlusion
+        """Ideal sight: every robot sees the ball and every opponent, with no test to run."""
+        self._draws_per = (
+            2 * (spec.position_sigma > 0) + (spec.compass_sigma_deg > 0),
+            (spec.ball_distance_sigma > 0) + (spec.ball_bearing_sigma_deg > 0),
+            2 * (spec.opponent_sigma > 0),
+        )
+        """How many normal draws a robot, a seen ball and a seen opponent take."""
+        self._roster: _Roster | None = None
 
     def reset(self) -> None:
         self.last_ball = [None] * len(self.last_ball)
@@ -117,113 +213,223 @@ class Perception:
         attacks_positive_x: dict[str, bool],
         referee: dict[str, RefereeView],
     ) -> list[Sense]:
-        """One `Sense` per robot (same order as ``robots``)."""
+        """One `Sense` per robot (same order as ``robots``): `sense` with the truth as records."""
+        return self.sense(
+            t,
+            [(r.team, r.number) for r in robots],
+            [(r.x, r.y, r.angle) for r in robots],
+            [r.has_ball for r in robots],
+            ball,
+            attacks_positive_x=attacks_positive_x,
+            referee=referee,
+        )
+
+    def sense(
+        self,
+        t: float,
+        ids: Sequence[tuple[str, int]],
+        poses: Sequence[Sequence[float]],
+        has_ball: Sequence[bool],
+        ball: tuple[float, float],
+        *,
+        attacks_positive_x: dict[str, bool],
+        referee: dict[str, RefereeView],
+    ) -> list[Sense]:
+        """One `Sense` per robot, in the order of ``ids``.
+
+        ``t`` is the match time (s); ``ids`` each robot's (team name, number); ``poses`` each
+        robot's world (x m, y m, angle rad), e.g. ``pose.tolist()``; ``has_ball`` its IR
+        sensors; ``ball`` the ball's world (x, y), m; ``attacks_positive_x`` and ``referee``
+        per team name.
+        """
         spec = self.spec
-        positions = np.array([(r.x, r.y) for r in robots], dtype=float).reshape(-1, 2)
-        estimates = []
-        for r in robots:
-            ex = r.x + self._noise(spec.position_sigma)
-            ey = r.y + self._noise(spec.position_sigma)
-            ea = r.angle + math.radians(self._noise(spec.compass_sigma_deg))
-            estimates.append((ex, ey, ea))
-        everything_seen = spec.range == math.inf and spec.field_of_regard_deg >= 360.0 and not spec.occlusion
-        # What a team shares (its robots' self-localisation) and, with ideal sight, what it sees
-        # of the opponents, is the same for every robot of the team: build it once per team.
-        shared: dict[str, list[MateView]] = {}
-        seen_all: dict[str, tuple[OpponentView, ...]] = {}
-        for team, forward in attacks_positive_x.items():
-            shared[team] = [
-                MateView(
-                    o.number, *to_team_frame(est[0], est[1], forward), angle_to_team_frame(est[2], forward), o.has_ball
-                )
-                for o, est in zip(robots, estimates, strict=True)
-                if o.team == team
-            ]
-            if everything_seen:
-                seen_all[team] = tuple(
-                    OpponentView(*to_team_frame(o.x, o.y, forward)) for o in robots if o.team != team
-                )
+        roster = self._roster_for(ids)
+        forwards = [attacks_positive_x[team] for team, _ in roster.ids]
+        if self.everything_seen:
+            ball_seen = [True] * len(poses)
+            opponents_seen: list[tuple[int, ...]] = []
+        else:
+            ball_seen, opponents_seen = self._sight(roster, poses, has_ball, ball)
+        draws = self._draws(len(poses), ball_seen, opponents_seen)
+        estimates, mate_views = self._localise(roster, poses, has_ball, forwards, draws)
+        in_full_view = self._in_full_view(roster, poses, attacks_positive_x) if self.everything_seen else {}
+        # The ball as seen is worked out inline: this loop runs for every robot, every decision.
+        ds, bs = spec.ball_distance_sigma, spec.ball_bearing_sigma_deg
+        bx, by = ball
         senses = []
-        for i, r in enumerate(robots):
-            forward = attacks_positive_x[r.team]
+        for i, (x, y, angle) in enumerate(poses):
+            team, number = roster.ids[i]
+            forward = forwards[i]
             ex, ey, ea = estimates[i]
-            tx, ty = to_team_frame(ex, ey, forward)
-            heading = angle_to_team_frame(ea, forward)
-            ball_view = self._ball(i, r, t, ball, positions, forward=forward, estimate=(ex, ey, ea))
-            mates = tuple(m for m in shared[r.team] if m.number != r.number)
-            if everything_seen:
-                opponents = seen_all[r.team]
+            if ball_seen[i]:
+                dx, dy = bx - x, by - y
+                distance = math.hypot(dx, dy) * (1.0 + (0.0 + ds * next(draws) if ds > 0 else 0.0))
+                bearing = math.atan2(dy, dx) - angle + (math.radians(0.0 + bs * next(draws)) if bs > 0 else 0.0)
+                bearing = (bearing + math.pi) % TAU - math.pi
+                wx = ex + distance * math.cos(ea + bearing)
+                wy = ey + distance * math.sin(ea + bearing)
+                self.last_ball[i] = (wx, wy)
+                self.last_seen[i] = t
+                if not forward:
+                    wx, wy = -wx, -wy
+                ball_view = _ball_view(True, wx, wy, bearing, distance, 0.0)
             else:
-                opponents = tuple(
-                    OpponentView(
-                        *to_team_frame(
-                            o.x + self._noise(spec.opponent_sigma), o.y + self._noise(spec.opponent_sigma), forward
-                        )
-                    )
-                    for j, o in enumerate(robots)
-                    if o.team != r.team and self._visible(r, (o.x, o.y), positions, skip=(i, j))
-                )
-            senses.append(Sense(t, r.number, tx, ty, heading, r.has_ball, ball_view, mates, opponents, referee[r.team]))
+                ball_view = self._remembered_ball(i, t, estimates[i], forward)
+            if self.everything_seen:
+                opponents = in_full_view[team]
+            else:
+                opponents = self._opponents(poses, opponents_seen[i], forward, draws)
+            me = mate_views[i]
+            mates = roster.mates[i](mate_views)
+            senses.append(
+                _sense(t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, referee[team])
+            )
         return senses
 
-    def _noise(self, sigma: float) -> float:
-        return float(self.rng.normal(0.0, sigma)) if sigma > 0 else 0.0
+    # -- helpers of `sense` ---------------------------------------------------------------
+
+    def _roster_for(self, ids: Sequence[tuple[str, int]]) -> _Roster:
+        """The `_Roster` of ``ids``, rebuilt only when the robots change."""
+        roster = self._roster
+        if roster is None or (roster.ids is not ids and roster.ids != tuple(ids)):
+            roster = self._roster = _Roster.of(ids)
+        return roster
+
+    def _draws(self, n: int, ball_seen: Sequence[bool], opponents_seen: Sequence[Sequence[int]]) -> Iterator[float]:
+        """This decision's standard normal draws, in the order `sense` uses them, taken at once.
+
+        ``rng.standard_normal(k)`` yields the same numbers as k calls of ``rng.normal(0, 1)``, and
+        ``0.0 + σ·z`` is exactly what ``rng.normal(0, σ)`` returns for that draw z.
+        """
+        per_robot, per_ball, per_opponent = self._draws_per
+        count = n * per_robot
+        if per_ball:
+            count += per_ball * sum(ball_seen)
+        if per_opponent:
+            count += per_opponent * sum(map(len, opponents_seen))
+        return iter(self.rng.standard_normal(count).tolist() if count else ())
+
+    def _localise(
+        self,
+        roster: _Roster,
+        poses: Sequence[Sequence[float]],
+        has_ball: Sequence[bool],
+        forwards: Sequence[bool],
+        draws: Iterator[float],
+    ) -> tuple[list[tuple[float, float, float]], list[MateView]]:
+        """Each robot's self-localisation and compass: world (x m, y m, angle rad), and as its
+        `MateView` in its team's frame (what it shares, and its own position in its `Sense`)."""
+        ps, cs = self.spec.position_sigma, self.spec.compass_sigma_deg
+        estimates = []
+        views = []
+        for (_, number), (x, y, angle), holds, forward in zip(roster.ids, poses, has_ball, forwards, strict=True):
+            ex = x + (0.0 + ps * next(draws) if ps > 0 else 0.0)
+            ey = y + (0.0 + ps * next(draws) if ps > 0 else 0.0)
+            ea = angle + (math.radians(0.0 + cs * next(draws)) if cs > 0 else 0.0)
+            estimates.append((ex, ey, ea))
+            if forward:
+                views.append(_mate_view(number, ex, ey, (ea + math.pi) % TAU - math.pi, holds))
+            else:  # angle_to_team_frame, inline
+                views.append(_mate_view(number, -ex, -ey, (ea + math.pi + math.pi) % TAU - math.pi, holds))
+        return estimates, views
+
+    def _in_full_view(
+        self, roster: _Roster, poses: Sequence[Sequence[float]], attacks_positive_x: dict[str, bool]
+    ) -> dict[str, tuple[OpponentView, ...]]:
+        """With ideal sight, per team: every opponent, exact, in the team's frame (the same for
+        every robot of the team)."""
+        views = {}
+        for team, forward in attacks_positive_x.items():
+            others = roster.rivals[team](poses) if team in roster.rivals else ()
+            if forward:
+                views[team] = tuple([_opponent_view(x, y) for x, y, _ in others])
+            else:
+                views[team] = tuple([_opponent_view(-x, -y) for x, y, _ in others])
+        return views
+
+    def _sight(
+        self, roster: _Roster, poses: Sequence[Sequence[float]], has_ball: Sequence[bool], ball: tuple[float, float]
+    ) -> tuple[list[bool], list[tuple[int, ...]]]:
+        """Per robot: whether it sees the ball (or holds it), and which opponents it sees."""
+        bx, by = ball
+        ball_seen = []
+        opponents_seen = []
+        for i, (vx, vy, angle) in enumerate(poses):
+            offsets = [(px - vx, py - vy) for px, py, _ in poses]
+            opponents = roster.opponents[i]
+            # Targets as (world offset from the viewer, robot not to count as an obstacle).
+            targets = [(*offsets[j], j) for j in opponents]
+            if not has_ball[i]:
+                targets.append((bx - vx, by - vy, i))
+            visible = self._visible(angle, offsets, targets, viewer=i)
+            ball_seen.append(has_ball[i] or visible[-1])
+            opponents_seen.append(tuple([j for j, seen in zip(opponents, visible, strict=False) if seen]))
+        return ball_seen, opponents_seen
 
     def _visible(
-        self, viewer: RobotTruth, target: tuple[float, float], positions: NDArray[np.float64], skip: tuple[int, ...]
-    ) -> bool:
-        spec = self.spec
-        if spec.range == math.inf and spec.field_of_regard_deg >= 360.0 and not spec.occlusion:
-            return True
-        dx, dy = target[0] - viewer.x, target[1] - viewer.y
-        distance = math.hypot(dx, dy)
-        if distance > spec.range:
-            return False
-        if spec.field_of_regard_deg < 360.0:
-            off = abs((math.atan2(dy, dx) - viewer.angle + math.pi) % (2 * math.pi) - math.pi)
-            if math.degrees(off) > spec.field_of_regard_deg / 2:
-                return False
-        if spec.occlusion and distance > 0:
-            ux, uy = dx / distance, dy / distance
-            for k, (px, py) in enumerate(positions):
-                if k in skip:
-                    continue
-                along = (px - viewer.x) * ux + (py - viewer.y) * uy
-                if 0.0 < along < distance - self.robot_radius:
-                    across = abs(-(px - viewer.x) * uy + (py - viewer.y) * ux)
-                    if across < self.robot_radius:
-                        return False
-        return True
-
-    def _ball(
         self,
-        i: int,
-        r: RobotTruth,
-        t: float,
-        ball: tuple[float, float],
-        positions: NDArray[np.float64],
+        angle: float,
+        offsets: Sequence[tuple[float, float]],
+        targets: Sequence[tuple[float, float, int]],
         *,
-        forward: bool,
-        estimate: tuple[float, float, float],
-    ) -> BallView:
+        viewer: int,
+    ) -> list[bool]:
+        """Whether robot ``viewer``, facing ``angle`` (world rad), sees each target: within range
+        and field of regard, and not hidden behind a robot. A target is its world offset from the
+        viewer (dx, dy), m, and the robot it is (or the viewer); ``offsets`` are every robot's
+        world offset from the viewer, m."""
         spec = self.spec
-        ex, ey, ea = estimate
-        visible = r.has_ball or self._visible(r, ball, positions, skip=(i,))
-        if visible:
-            dx, dy = ball[0] - r.x, ball[1] - r.y
-            distance = math.hypot(dx, dy) * (1.0 + self._noise(spec.ball_distance_sigma))
-            bearing = math.atan2(dy, dx) - r.angle + math.radians(self._noise(spec.ball_bearing_sigma_deg))
-            bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
-            wx = ex + distance * math.cos(ea + bearing)
-            wy = ey + distance * math.sin(ea + bearing)
-            self.last_ball[i] = (wx, wy)
-            self.last_seen[i] = t
-            bx, by = to_team_frame(wx, wy, forward)
-            return BallView(True, bx, by, bearing, distance, 0.0)
+        limited = spec.field_of_regard_deg < 360.0
+        half_field = spec.field_of_regard_deg / 2
+        radius = self.robot_radius
+        visible = []
+        for dx, dy, target in targets:
+            distance = math.hypot(dx, dy)
+            if distance > spec.range:
+                visible.append(False)
+                continue
+            if limited:
+                off = abs((math.atan2(dy, dx) - angle + math.pi) % TAU - math.pi)
+                if math.degrees(off) > half_field:
+                    visible.append(False)
+                    continue
+            if spec.occlusion and distance > 0:
+                ux, uy = dx / distance, dy / distance
+                reach = distance - radius
+                for k, (qx, qy) in enumerate(offsets):
+                    along = qx * ux + qy * uy  # robot k's distance along the line of sight, m
+                    if 0.0 < along < reach and abs(-qx * uy + qy * ux) < radius and k not in (viewer, target):
+                        visible.append(False)  # robot k stands in the way
+                        break
+                else:
+                    visible.append(True)
+                continue
+            visible.append(True)
+        return visible
+
+    def _remembered_ball(
+        self, i: int, t: float, estimate: tuple[float, float, float], forward: bool
+    ) -> BallView:
+        """Robot ``i``'s `BallView` of a ball it does not see: the last place it saw it, from its
+        self-``estimate`` (world x m, y m, angle rad); zeros if it never saw it."""
         last = self.last_ball[i]
         if last is None:
-            return BallView(False, 0.0, 0.0, 0.0, 0.0, math.inf)
+            return _ball_view(False, 0.0, 0.0, 0.0, 0.0, math.inf)
+        ex, ey, ea = estimate
         dx, dy = last[0] - ex, last[1] - ey
-        bearing = (math.atan2(dy, dx) - ea + math.pi) % (2 * math.pi) - math.pi
+        bearing = (math.atan2(dy, dx) - ea + math.pi) % TAU - math.pi
         bx, by = to_team_frame(last[0], last[1], forward)
-        return BallView(False, bx, by, bearing, math.hypot(dx, dy), t - self.last_seen[i])
+        return _ball_view(False, bx, by, bearing, math.hypot(dx, dy), t - self.last_seen[i])
+
+    def _opponents(
+        self, poses: Sequence[Sequence[float]], seen: Sequence[int], forward: bool, draws: Iterator[float]
+    ) -> tuple[OpponentView, ...]:
+        """The opponents ``seen`` (robot indices), each with its own position noise, team frame."""
+        sigma = self.spec.opponent_sigma
+        views = []
+        for j in seen:
+            x, y, _ = poses[j]
+            ox = x + (0.0 + sigma * next(draws) if sigma > 0 else 0.0)
+            oy = y + (0.0 + sigma * next(draws) if sigma > 0 else 0.0)
+            views.append(_opponent_view(ox, oy) if forward else _opponent_view(-ox, -oy))
+        return tuple(views)

@@ -7,8 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from robosoccer.sense import RefereeView
-from robosoccer.sensing import PERCEPTIONS, Perception, RobotTruth
+from robosoccer.sense import BallView, RefereeView
+from robosoccer.sensing import (
+    PERCEPTIONS,
+    Perception,
+    PerceptionSpec,
+    RobotTruth,
+    angle_to_team_frame,
+    slot_constructor,
+)
 
 REF = RefereeView("play", 0, 0, 0.0, 1, None, None, False)
 REFS = {"cyan": REF, "magenta": REF}
@@ -73,3 +80,63 @@ def test_a_lost_ball_is_remembered_and_aged() -> None:
     assert not later.ball.visible
     assert later.ball.age == 2.5
     assert abs(later.ball.x - seen.ball.x) < 1e-12
+
+
+def test_sense_on_plain_lists_matches_sense_all() -> None:
+    robots = [
+        RobotTruth("cyan", 0, -1.0, 0.5, 0.2, False),
+        RobotTruth("cyan", 1, 0.5, -1.5, -2.0, True),
+        RobotTruth("magenta", 0, 2.0, 0.0, math.pi, False),
+        RobotTruth("magenta", 1, 1.0, 0.2, 3.0, False),
+    ]
+    for preset in ("ideal", "realistic"):
+        records = Perception(PERCEPTIONS[preset], 0.255, np.random.default_rng(7), len(robots))
+        lists = Perception(PERCEPTIONS[preset], 0.255, np.random.default_rng(7), len(robots))
+        for t, ball in ((1.0, (1.5, 0.0)), (1.1, (-3.0, 2.0))):
+            expected = records.sense_all(t, robots, ball, FORWARD, REFS)
+            got = lists.sense(
+                t,
+                [(r.team, r.number) for r in robots],
+                [[r.x, r.y, r.angle] for r in robots],
+                [r.has_ball for r in robots],
+                ball,
+                attacks_positive_x=FORWARD,
+                referee=REFS,
+            )
+            assert got == expected
+        assert records.rng.bit_generator.state == lists.rng.bit_generator.state
+
+
+def test_realistic_noise_is_drawn_in_the_documented_order() -> None:
+    # Cyan, facing +x, sees the ball and the magenta robot; magenta, facing 60°, sees neither.
+    spec = PERCEPTIONS["realistic"]
+    robots = [RobotTruth("cyan", 0, 0.0, 0.0, 0.0, False), RobotTruth("magenta", 0, 2.0, 1.0, math.pi / 3, False)]
+    perception = Perception(spec, 0.255, np.random.default_rng(3), len(robots))
+    cyan, magenta = perception.sense_all(1.0, robots, (3.0, -1.0), FORWARD, REFS)
+    rng = np.random.default_rng(3)
+
+    def noise(sigma: float) -> float:
+        return float(rng.normal(0.0, sigma))
+
+    estimates = [
+        (r.x + noise(spec.position_sigma), r.y + noise(spec.position_sigma), r.angle + math.radians(noise(spec.compass_sigma_deg)))
+        for r in robots
+    ]
+    distance = math.hypot(3.0, -1.0) * (1.0 + noise(spec.ball_distance_sigma))
+    bearing = math.atan2(-1.0, 3.0) - 0.0 + math.radians(noise(spec.ball_bearing_sigma_deg))
+    bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
+    opponent = (2.0 + noise(spec.opponent_sigma), 1.0 + noise(spec.opponent_sigma))
+    assert (cyan.x, cyan.y) == estimates[0][:2] and cyan.heading == angle_to_team_frame(estimates[0][2], True)
+    assert (magenta.x, magenta.y) == (-estimates[1][0], -estimates[1][1])
+    assert cyan.ball.visible and (cyan.ball.distance, cyan.ball.bearing) == (distance, bearing)
+    assert cyan.ball.x == estimates[0][0] + distance * math.cos(estimates[0][2] + bearing)
+    assert (cyan.opponents[0].x, cyan.opponents[0].y) == opponent
+    assert not magenta.ball.visible and magenta.opponents == ()
+    assert perception.rng.bit_generator.state == rng.bit_generator.state  # nothing else was drawn
+
+
+def test_slot_constructor_builds_the_same_object() -> None:
+    make = slot_constructor(BallView)
+    assert make(True, 1.0, -2.0, 0.5, 3.0, 0.0) == BallView(True, 1.0, -2.0, 0.5, 3.0)
+    with pytest.raises(ValueError, match="__post_init__"):
+        slot_constructor(PerceptionSpec)

@@ -31,7 +31,10 @@ class BackwardDribblingRule:
         if not rules.backward_dribbling_enabled:
             self._spell.clear()
             return []
-        holders = sorted((v for v in snap.robots if v.has_ball), key=lambda v: (v.team.order, v.number))
+        holders = snap.holders()
+        if not holders:  # nobody holds the ball (most ticks): every spell is over
+            self._spell.clear()
+            return []
         held = {v.key for v in holders}
         for key in [k for k in self._spell if k not in held]:
             del self._spell[key]

@@ -30,7 +30,10 @@ class DribblingRule:
         if not rules.dribbling_enabled:
             self._catch.clear()
             return []
-        holders = sorted((v for v in snap.robots if v.has_ball), key=lambda v: (v.team.order, v.number))
+        holders = snap.holders()
+        if not holders:  # nobody holds the ball (most ticks): every spell is over
+            self._catch.clear()
+            return []
         held = {v.key for v in holders}
         for key in [k for k in self._catch if k not in held]:
             del self._catch[key]

@@ -12,11 +12,47 @@ order). A robot pinned motionless against another is not detected — there is n
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from operator import attrgetter
 
-from robosoccer.game import LIVE_MODES, Event, EventKind, GameState, MatchRules, Snapshot, Team
+from robosoccer.game import LIVE_MODES, Event, EventKind, GameState, MatchRules, RobotView, Snapshot, Team
 from robosoccer.pitch import PitchSpec
 
 Key = tuple[Team, int]
+
+_SLACK = 1e-6
+"""m: `_contacts` keeps every pair within this much more than the contact distance along x and
+y, so it only ever drops pairs that the exact distance test would judge apart."""
+
+
+_X = attrgetter("x")
+
+
+def _contacts(robots: Sequence[RobotView], contact: float) -> list[tuple[RobotView, RobotView, float]]:
+    """(a, b, centre distance) for every pair of robots of opposite teams in contact (centres
+    closer than ``contact``, and not at the same point), each pair once.
+
+    A sweep over the robots sorted by x — about n log n plus the close pairs instead of all n²
+    pairs; pairs further than ``contact`` (plus `_SLACK`) apart along x or y are dropped before
+    the exact distance is taken. A NaN x would spoil the sort, so then every pair is tried.
+    """
+    reach = contact + _SLACK
+    ordered = sorted(robots, key=_X)
+    if math.isnan(sum(map(_X, ordered))):
+        ordered, reach = list(robots), math.inf
+    found = []
+    for i, a in enumerate(ordered):
+        ax, ay = a.x, a.y
+        limit = ax + reach
+        for b in ordered[i + 1 :]:
+            if b.x >= limit:
+                break
+            if b.team is a.team or abs(b.y - ay) >= reach:
+                continue
+            distance = math.hypot(b.x - ax, b.y - ay)
+            if distance < contact and distance != 0.0:
+                found.append((a, b, distance))
+    return found
 
 
 class PushingRule:
@@ -36,19 +72,13 @@ class PushingRule:
             self._since.clear()
             return []
         contact = 2 * rules.robot_radius + rules.contact_margin
-        robots = sorted(snap.robots, key=lambda v: (v.team.order, v.number))
         active: dict[tuple[Key, Key], float] = {}
-        for a in robots:
-            for b in robots:
-                if a.team is b.team:
-                    continue
-                dx, dy = b.x - a.x, b.y - a.y
-                distance = math.hypot(dx, dy)
-                if distance >= contact or distance == 0.0:
-                    continue
-                toward = (a.vx * dx + a.vy * dy) / distance
+        for a, b, distance in _contacts(snap.robots, contact):
+            for mover, other in ((a, b), (b, a)):
+                # the mover's velocity component toward the other's centre
+                toward = (mover.vx * (other.x - mover.x) + mover.vy * (other.y - mover.y)) / distance
                 if toward > rules.pushing_speed:
-                    pair = (a.key, b.key)
+                    pair = (mover.key, other.key)
                     active[pair] = self._since.get(pair, snap.t)
         self._since = active
         due = sorted(

@@ -47,6 +47,7 @@ from referee import restart_spot
 from robosoccer.game import (
     FOUL_KINDS,
     GOAL_LINE,
+    LIVE_MODES,
     RESTART_MODES,
     TOUCH_LINE,
     Event,
@@ -69,8 +70,8 @@ def elapse(state: GameState, dt: float) -> GameState:
     """``state`` after ``dt`` seconds: mode_time always runs, the half's clock in live modes."""
     if not math.isfinite(dt) or dt < 0:
         raise ValueError(f"dt must be a finite number >= 0, got {dt!r}")
-    clock = state.clock + dt if state.mode.is_live else state.clock
-    return replace(state, clock=clock, mode_time=state.mode_time + dt)
+    clock = state.clock + dt if state.mode in LIVE_MODES else state.clock
+    return state.with_times(clock, state.mode_time + dt)
 
 
 def advance(state: GameState, event: Event, pitch: PitchSpec, rules: MatchRules) -> GameState:

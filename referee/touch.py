@@ -20,10 +20,15 @@ def _order(key: Key) -> tuple[int, int]:
     return (key[0].order, key[1])
 
 
+_NOBODY: frozenset[Key] = frozenset()
+
+
 def touching(snap: Snapshot) -> frozenset[Key]:
     """Robots in contact with the ball in ``snap``: listed in ``touching`` or holding it."""
-    held = {view.key for view in snap.robots if view.has_ball}
-    return frozenset(snap.touching) | held
+    holders = snap.holders()
+    if not holders:
+        return frozenset(snap.touching) if snap.touching else _NOBODY
+    return frozenset(snap.touching).union([view.key for view in holders])
 
 
 class TouchRule:
@@ -32,13 +37,16 @@ class TouchRule:
     modes = LIVE_MODES
 
     def __init__(self) -> None:
-        self._previous: frozenset[Key] = frozenset()
+        self._previous: frozenset[Key] = _NOBODY
 
     def reset(self) -> None:
-        self._previous = frozenset()
+        self._previous = _NOBODY
 
     def check(self, state: GameState, snap: Snapshot, pitch: PitchSpec, rules: MatchRules) -> list[Event]:
         current = touching(snap)
+        if not current:  # nobody at the ball (most ticks): no new contact, no event
+            self._previous = _NOBODY
+            return []
         new = sorted((key for key in current - self._previous if key != state.last_touch), key=_order)
         self._previous = current
         if new:

@@ -27,11 +27,16 @@ move, only the restarting team may touch the ball until it is in play.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass, field, fields
 from enum import StrEnum
 from typing import Any
 
 from robosoccer.config import require
+
+_LARGEST = sys.float_info.max
+"""The largest finite float: ``0 <= v <= _LARGEST`` is ``math.isfinite(v) and v >= 0``."""
 
 GOALKEEPER_NUMBER = 0
 """The robot number that keeps goal when nothing else says so."""
@@ -268,6 +273,32 @@ class GameState:
     def goals(self, team: Team) -> int:
         return self.score[team.order]
 
+    def with_times(self, clock: float, mode_time: float) -> GameState:
+        """This state with a new ``clock`` and ``mode_time`` (the referee's per-tick `elapse`).
+
+        Equal to ``dataclasses.replace(self, clock=clock, mode_time=mode_time)`` and raises the
+        same errors, but re-checks only the two new numbers: every other field is copied from
+        ``self``, already validated when it was made. That makes it a few times cheaper, which
+        matters because it runs once per referee tick.
+        """
+        if not 0.0 <= clock <= _LARGEST:  # as __post_init__: finite and >= 0 (NaN fails too)
+            raise ValueError("clock must be >= 0")
+        if not 0.0 <= mode_time <= _LARGEST:
+            raise ValueError("mode_time must be >= 0")
+        new: GameState = object.__new__(GameState)
+        put = object.__setattr__  # the way a frozen dataclass's own __init__ sets its fields
+        put(new, "mode", self.mode)
+        put(new, "score", self.score)
+        put(new, "clock", clock)
+        put(new, "half", self.half)
+        put(new, "next_mode", self.next_mode)
+        put(new, "restart_team", self.restart_team)
+        put(new, "restart_spot", self.restart_spot)
+        put(new, "mode_time", mode_time)
+        put(new, "last_touch", self.last_touch)
+        put(new, "ball_start", self.ball_start)
+        return new
+
     @property
     def pending_mode(self) -> PlayMode | None:
         """The restart this state is about: next_mode when stopped, the mode in a restart."""
@@ -310,9 +341,15 @@ class GameState:
         }
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, init=False)
 class RobotView:
-    """One robot as the referee sees it: world pose (m, rad CCW) and velocity (m/s)."""
+    """One robot as the referee sees it: world pose (m, rad CCW) and velocity (m/s).
+
+    The match builds one per robot every referee tick, so ``__init__`` is written out rather
+    than generated: it stores each field straight into its slot — what a generated frozen
+    ``__init__`` does through ``object.__setattr__`` — in about half the time. Same signature,
+    same result.
+    """
 
     team: Team
     number: int
@@ -325,18 +362,42 @@ class RobotView:
     """The ball handler's IR sensors see the ball."""
     is_goalkeeper: bool = False
 
+    def __init__(  # noqa: PLR0917 - the dataclass's own positional signature
+        self,
+        team: Team,
+        number: int,
+        x: float,
+        y: float,
+        angle: float = 0.0,
+        vx: float = 0.0,
+        vy: float = 0.0,
+        has_ball: bool = False,
+        is_goalkeeper: bool = False,
+    ) -> None:
+        _view_team(self, team)
+        _view_number(self, number)
+        _view_x(self, x)
+        _view_y(self, y)
+        _view_angle(self, angle)
+        _view_vx(self, vx)
+        _view_vy(self, vy)
+        _view_has_ball(self, has_ball)
+        _view_is_goalkeeper(self, is_goalkeeper)
+
     @property
     def key(self) -> tuple[Team, int]:
         return (self.team, self.number)
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, init=False)
 class Snapshot:
     """The world at one referee tick: time, ball, robots and ball contacts.
 
     ``t`` is match time, s (monotonic over the match; the referee's timers use it).
     ``touching`` lists the (team, number) of robots in contact with the ball this tick; the
     referee also counts a robot whose ``has_ball`` is true as touching.
+
+    ``__init__`` is written out, as for `RobotView` (one snapshot per tick).
     """
 
     t: float
@@ -346,6 +407,27 @@ class Snapshot:
     ball_vy: float = 0.0
     robots: tuple[RobotView, ...] = ()
     touching: tuple[tuple[Team, int], ...] = ()
+    _holders: tuple[RobotView, ...] | None = field(default=None, init=False, repr=False, compare=False)
+    """Cache of `holders` (not part of the snapshot's value: not in init, repr or comparisons)."""
+
+    def __init__(  # noqa: PLR0917 - the dataclass's own positional signature
+        self,
+        t: float,
+        ball_x: float,
+        ball_y: float,
+        ball_vx: float = 0.0,
+        ball_vy: float = 0.0,
+        robots: tuple[RobotView, ...] = (),
+        touching: tuple[tuple[Team, int], ...] = (),
+    ) -> None:
+        _snap_t(self, t)
+        _snap_ball_x(self, ball_x)
+        _snap_ball_y(self, ball_y)
+        _snap_ball_vx(self, ball_vx)
+        _snap_ball_vy(self, ball_vy)
+        _snap_robots(self, robots)
+        _snap_touching(self, touching)
+        _snap_holders(self, None)
 
     def robot(self, team: Team, number: int) -> RobotView | None:
         """The view of robot (team, number), or None if it is not in the snapshot."""
@@ -353,6 +435,50 @@ class Snapshot:
             if view.team is team and view.number == number:
                 return view
         return None
+
+    def holders(self) -> tuple[RobotView, ...]:
+        """The robots whose ``has_ball`` is set, in (team, number) order, cyan first.
+
+        Several rules need them every tick; they are found once per snapshot and kept.
+        """
+        held = self._holders
+        if held is None:
+            found = [v for v in self.robots if v.has_ball]
+            if len(found) > 1:
+                found.sort(key=_team_number)
+            held = tuple(found)
+            _snap_holders(self, held)  # a cache: the snapshot's value is unchanged
+        return held
+
+
+def _team_number(view: RobotView) -> tuple[int, int]:
+    """Sort key: (team order, number), cyan first."""
+    return (view.team.order, view.number)
+
+
+def _slot_setter(cls: type, name: str) -> Callable[[object, object], None]:
+    """The setter of slot ``name`` of ``cls``: stores a field of a frozen slotted dataclass."""
+    setter: Callable[[object, object], None] = cls.__dict__[name].__set__
+    return setter
+
+
+_view_team = _slot_setter(RobotView, "team")
+_view_number = _slot_setter(RobotView, "number")
+_view_x = _slot_setter(RobotView, "x")
+_view_y = _slot_setter(RobotView, "y")
+_view_angle = _slot_setter(RobotView, "angle")
+_view_vx = _slot_setter(RobotView, "vx")
+_view_vy = _slot_setter(RobotView, "vy")
+_view_has_ball = _slot_setter(RobotView, "has_ball")
+_view_is_goalkeeper = _slot_setter(RobotView, "is_goalkeeper")
+_snap_t = _slot_setter(Snapshot, "t")
+_snap_ball_x = _slot_setter(Snapshot, "ball_x")
+_snap_ball_y = _slot_setter(Snapshot, "ball_y")
+_snap_ball_vx = _slot_setter(Snapshot, "ball_vx")
+_snap_ball_vy = _slot_setter(Snapshot, "ball_vy")
+_snap_robots = _slot_setter(Snapshot, "robots")
+_snap_touching = _slot_setter(Snapshot, "touching")
+_snap_holders = _slot_setter(Snapshot, "_holders")
 
 
 _MAY_BE_ZERO = frozenset(

@@ -273,29 +273,24 @@ class Match:
         )
 
     def _snapshot(self) -> Snapshot:
+        """The world now as the referee sees it: ball, every robot, and who touches the ball.
+
+        The engine's arrays are read once each (``tolist`` turns a whole array into Python
+        floats at once; per-element ``float(array[i, j])`` reads cost far more).
+        """
         sim = self.sim
-        spec = self.config.robot
-        reach = spec.radius + self.config.ball.radius + TOUCH_MARGIN
-        bx, by = float(sim.ball_position[0, 0]), float(sim.ball_position[0, 1])
+        reach = self.config.robot.radius + self.config.ball.radius + TOUCH_MARGIN
+        bx, by = sim.ball_position[0].tolist()
+        bvx, bvy = sim.ball_velocity[0].tolist()
         views = []
         touching = []
-        for i, r in enumerate(self.robots):
-            x, y, angle = (float(v) for v in sim.pose[i])
-            views.append(
-                RobotView(r.team, r.number, x, y, angle, float(sim.velocity[i, 0]), float(sim.velocity[i, 1]),
-                          bool(sim.ir[i]), r.number == 0)
-            )
-            if sim.ir[i] or math.hypot(bx - x, by - y) < reach:
+        for r, (x, y, angle), (vx, vy, _), held in zip(
+            self.robots, sim.pose.tolist(), sim.velocity.tolist(), sim.ir.tolist(), strict=True
+        ):
+            views.append(RobotView(r.team, r.number, x, y, angle, vx, vy, held, r.number == 0))
+            if held or math.hypot(bx - x, by - y) < reach:
                 touching.append((r.team, r.number))
-        return Snapshot(
-            t=self.time,
-            ball_x=bx,
-            ball_y=by,
-            ball_vx=float(sim.ball_velocity[0, 0]),
-            ball_vy=float(sim.ball_velocity[0, 1]),
-            robots=tuple(views),
-            touching=tuple(touching),
-        )
+        return Snapshot(self.time, bx, by, bvx, bvy, tuple(views), tuple(touching))
 
     def _place(self) -> None:
         ball, places = self.referee.placements(self.state)

@@ -143,11 +143,15 @@ class Simulation:
         self._volts: Array = ws[kernel.S_VOLTS]
         self._slip_sigma = noise.slip_sigma if noisy else 0.0
         self._pwm_sigma = noise.pwm_sigma if noisy else 0.0
-        # Standard normals for one control period, drawn in one call in the order the model
-        # uses them: the PWM noise (row 0), then each physics substep's slip jitter.
-        substeps = self.rates.substeps
-        self._noise = np.zeros((1 + substeps, *shape))
-        self._noise_rows = slice(0 if self._pwm_sigma > 0 else 1, 1 + substeps if self._slip_sigma > 0 else 1)
+        # Standard normals, (control period of the decision, row, n, 3), drawn in one call per
+        # decision (or per lone control period) in the order the model uses them: each period's
+        # PWM noise, then each of its physics substeps' slip jitter (rows only for what is on).
+        self._substeps = substeps = self.rates.substeps
+        pwm_rows = 1 if self._pwm_sigma > 0 else 0
+        self._pwm_row = 0
+        self._slip_row = pwm_rows
+        rows = pwm_rows + (substeps if self._slip_sigma > 0 else 0)
+        self._noise = np.zeros((self.rates.controls_per_decision, rows, *shape))
 
         self.counts = np.zeros(shape)
         self.measured_rpm = np.zeros(shape)
@@ -180,8 +184,8 @@ class Simulation:
         self._physics_dt = 1.0 / self.rates.physics_hz
         self._control_dt = 1.0 / self.rates.control_hz
         self._params = self._pack_params()
-        self._rows_of: Bulk | None = None
-        self._rows = np.zeros(0, dtype=np.int64)
+        self._bulk: Bulk | None = None
+        self._bind()
         self._read()
 
     def _pack_params(self) -> Array:
@@ -295,19 +299,25 @@ class Simulation:
 
     def step_control(self) -> None:
         """One control period: motion controller, PID and kicker, then the physics substeps."""
-        rows = self._noise_rows
-        if rows.start < rows.stop:
-            self.rng.standard_normal(out=self._noise[rows])
-        self._control()
-        for substep in range(self.rates.substeps):
-            self._physics(substep)
+        if self._noise.shape[1]:
+            self.rng.standard_normal(out=self._noise[0])
+        self._period(0)
 
     def step_decision(self) -> None:
-        """One decision period (`RatesSpec.controls_per_decision` control periods)."""
-        for _ in range(self.rates.controls_per_decision):
-            self.step_control()
+        """One decision period (`RatesSpec.controls_per_decision` control periods); the same
+        random stream as that many `step_control` calls, drawn at once."""
+        if self._noise.shape[1]:
+            self.rng.standard_normal(out=self._noise)
+        for period in range(self.rates.controls_per_decision):
+            self._period(period)
 
-    def _control(self) -> None:
+    def _period(self, period: int) -> None:
+        """Control period ``period`` of the decision (its row of the drawn noise)."""
+        self._control(period)
+        for substep in range(self._substeps):
+            self._physics(period, self._slip_row + substep)
+
+    def _control(self, period: int) -> None:
         """One control period, compiled (`robosoccer.physics.kernel.control_period`): encoders
         read the wheels; set points move toward their targets along a straight line in
         wheel-speed space, no wheel faster than `MotionSpec.accel_limit_rpm_s` (a speed-up keeps
@@ -317,11 +327,7 @@ class Simulation:
         (paper §II.A.1): its accumulated PID output is dropped and the bridge brakes, instead of
         holding the PWM that balanced the floor while the chassis slid. Then the PWM noise, the
         bridge voltages and the kickers' timers; kicks fire here, at control rate."""
-        kernel.control_period(
-            self._wheel_state, self.counts, self.measured_rpm, self.closed_loop, self.target, self.setpoint,
-            self._stopping, self._bench, self.pid.pwm, self.pid.error, self.pid.integral, self._noise[0],
-            self._params, self.pwm, self.kicker.recharge, self.kicker.pause,
-        )
+        kernel.control_period(*self._control_args, period, self._pwm_row)
         if self._kicking:
             self._read()
             for i in np.flatnonzero(self._kicks > 0):
@@ -344,29 +350,38 @@ class Simulation:
     def _read(self) -> None:
         self.world.read(self.pose, self.velocity, self.ball_position, self.ball_velocity)
 
-    def _physics(self, substep: int) -> None:
+    def _physics(self, period: int, noise_row: int) -> None:
         """One physics step: bulk read, the compiled wheel/handler/ball arithmetic
         (`robosoccer.physics.kernel.physics_step`) writing one net force and torque per body
-        straight into pymunk's bulk array, bulk write, step. ``substep``: which of the control
-        period's slip jitters to use."""
-        world = self.world
-        bulk = world.bulk()
-        kernel.physics_step(
-            world.fetch(), self._bulk_rows(bulk), bulk.read_fields, bulk.write_fields, bulk.records, self.pose,
-            self.velocity, self.ball_position, self.ball_velocity, self._wheel_const, self._wheel_state,
-            self._noise[1 + substep], self._params, self.com, self.ball_of, self.handler_on, self.kicker.pause,
-            self._handler_active, self.ir, self._robot_force, self._robot_torque, self._ball_force,
-        )
-        world.push()
-        world.step(self._physics_dt)
+        straight into pymunk's bulk array, bulk write, step. ``noise_row``: the row of the
+        drawn noise (of control period ``period``) that jitters the wheels' grip."""
+        if self.world.bulk() is not self._bulk:
+            self._bind()
+        self._fetch()
+        kernel.physics_step(*self._physics_args, period, noise_row)
+        self._push()
+        self._space_step(self._physics_dt)
         self.steps += 1
 
-    def _bulk_rows(self, bulk: Bulk) -> NDArray[np.int64]:
-        """pymunk rows of the robots, then of the balls (rebuilt when the `Bulk` changes)."""
-        if self._rows_of is not bulk:
-            self._rows = np.concatenate([bulk.robot_rows, bulk.ball_rows])
-            self._rows_of = bulk
-        return self._rows
+    def _bind(self) -> None:
+        """Gather the compiled steps' arguments once (they are the same arrays every step;
+        again if the world's bulk arrays are rebuilt)."""
+        world = self.world
+        bulk = self._bulk = world.bulk()
+        self._fetch = bulk.reader.run
+        self._push = bulk.writer.run
+        self._space_step = world.step
+        self._physics_args = (
+            bulk.state, np.concatenate([bulk.robot_rows, bulk.ball_rows]), bulk.read_fields, bulk.write_fields,
+            bulk.records, self.pose, self.velocity, self.ball_position, self.ball_velocity, self._wheel_const,
+            self._wheel_state, self._noise, self._params, self.com, self.ball_of, self.handler_on, self.kicker.pause,
+            self._handler_active, self.ir, self._robot_force, self._robot_torque, self._ball_force,
+        )
+        self._control_args = (
+            self._wheel_state, self.counts, self.measured_rpm, self.closed_loop, self.target, self.setpoint,
+            self._stopping, self._bench, self.pid.pwm, self.pid.error, self.pid.integral, self._noise,
+            self._params, self.pwm, self.kicker.recharge, self.kicker.pause,
+        )
 
     @property
     def time(self) -> float:

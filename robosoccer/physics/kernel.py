@@ -285,7 +285,7 @@ def physics_step(
     ball_velocity: Array,
     wheel_const: Array,
     wheel_state: Array,
-    slip_noise: Array,
+    noise: NDArray[np.float64],
     params: Array,
     com: Array,
     ball_of: NDArray[np.int64],
@@ -296,14 +296,16 @@ def physics_step(
     robot_force: Array,
     robot_torque: Array,
     ball_force: Array,
+    period: int,
+    noise_row: int,
 ) -> None:
     """One physics step's arithmetic: read the bodies, the wheels (`wheels`), the balls'
     rolling resistance (`ball_rolling`), the handlers (`handler`), and the net forces into
     pymunk's bulk force array ``records``.
 
-    ``bulk_rows``: pymunk rows of the robots, then of the balls. ``slip_noise``: standard
-    normals (n, 3) that jitter each wheel's friction limit by ``1 + P_SLIP_SIGMA · z`` clipped
-    to [0.2, 2] (ignored when the sigma is 0). ``handler_pause``: seconds until a kicker lets
+    ``bulk_rows``: pymunk rows of the robots, then of the balls. ``noise[period, noise_row]``:
+    standard normals (n, 3) that jitter each wheel's friction limit by ``1 + P_SLIP_SIGMA · z``
+    clipped to [0.2, 2] (not read when the sigma is 0). ``handler_pause``: seconds until a kicker lets
     its handler pull again (s; the handler runs when on and the pause is over);
     ``handler_active`` is scratch for that. Nothing is allocated.
     """
@@ -316,6 +318,7 @@ def physics_step(
     limit = wheel_state[S_LIMIT]
     sigma = p[P_SLIP_SIGMA]
     if sigma > 0.0:
+        slip_noise = noise[period, noise_row]
         for i in range(n):
             for j in range(3):
                 jitter = min(max(slip_noise[i, j] * sigma + 1.0, 0.2), 2.0)
@@ -362,14 +365,16 @@ def control_period(
     pid_pwm: Array,
     pid_error: Array,
     pid_integral: Array,
-    pwm_noise: Array,
+    noise: NDArray[np.float64],
     params: Array,
     pwm_out: Array,
     recharge: Array,
     pause: Array,
+    period: int,
+    noise_row: int,
 ) -> None:
     """One control period: `control`, then PWM noise (``P_PWM_SIGMA`` × the standard normals
-    ``pwm_noise``, when the sigma is > 0), the bridge voltage (`robosoccer.robot.motor.volts`)
+    ``noise[period, noise_row]``, when the sigma is > 0), the bridge voltage (`robosoccer.robot.motor.volts`)
     into ``wheel_state[S_VOLTS]``, and the kickers' timers (`robosoccer.robot.handler.KickerBank.tick`)."""
     p = params
     control(
@@ -380,10 +385,13 @@ def control_period(
     sigma = p[P_PWM_SIGMA]
     pwm_max = p[P_PWM_MAX]
     volts = wheel_state[S_VOLTS]
+    if sigma > 0.0:
+        pwm_noise = noise[period, noise_row]
+        for i in range(pwm_out.shape[0]):
+            for j in range(3):
+                pwm_out[i, j] += pwm_noise[i, j] * sigma
     for i in range(pwm_out.shape[0]):
         for j in range(3):
-            if sigma > 0.0:
-                pwm_out[i, j] += pwm_noise[i, j] * sigma
             volts[i, j] = min(max(pwm_out[i, j], -pwm_max), pwm_max) * p[P_VOLTS_PER_PWM]
     dt = p[P_CONTROL_DT]
     for i in range(recharge.shape[0]):

@@ -185,6 +185,9 @@ class Simulation:
         self._control_dt = 1.0 / self.rates.control_hz
         self._params = self._pack_params()
         self._bulk: Bulk | None = None
+        self.native = True
+        """Run whole decision periods compiled (`kernel.decision`); False: the Python loop
+        (the same numbers; tests compare the two)."""
         self._bind()
         self._read()
 
@@ -305,9 +308,19 @@ class Simulation:
 
     def step_decision(self) -> None:
         """One decision period (`RatesSpec.controls_per_decision` control periods); the same
-        random stream as that many `step_control` calls, drawn at once."""
+        random stream as that many `step_control` calls, drawn at once.
+
+        Without a kick commanded the whole period runs in one compiled call
+        (`robosoccer.physics.kernel.decision`); with one, period by period from Python, as
+        kicks fire between control periods. Both give the same numbers bit for bit."""
         if self._noise.shape[1]:
             self.rng.standard_normal(out=self._noise)
+        if self.world.bulk() is not self._bulk:
+            self._bind()
+        if self.native and not self._kicking:
+            kernel.decision(*self._decision_args)
+            self.steps += self.rates.controls_per_decision * self._substeps
+            return
         for period in range(self.rates.controls_per_decision):
             self._period(period)
 
@@ -376,6 +389,12 @@ class Simulation:
             bulk.records, self.pose, self.velocity, self.ball_position, self.ball_velocity, self._wheel_const,
             self._wheel_state, self._noise, self._params, self.com, self.ball_of, self.handler_on, self.kicker.pause,
             self._handler_active, self.ir, self._robot_force, self._robot_torque, self._ball_force,
+        )
+        self._decision_args = (
+            world.native(), self.rates.controls_per_decision, self._substeps, self._pwm_row, self._slip_row,
+            self._physics_dt, *self._physics_args, self.counts, self.measured_rpm, self.closed_loop, self.target,
+            self.setpoint, self._stopping, self._bench, self.pid.pwm, self.pid.error, self.pid.integral, self.pwm,
+            self.kicker.recharge,
         )
         self._control_args = (
             self._wheel_state, self.counts, self.measured_rpm, self.closed_loop, self.target, self.setpoint,

@@ -12,7 +12,8 @@ offsets (``contact_x/y``, relative to the centre of mass) and drive directions (
 each (n, 3).
 
 `physics_step` and `control_period` are what `robosoccer.simulation.Simulation` calls: one
-compiled call per physics step and per control period, reading pymunk's bulk body array and
+compiled call per physics step and per control period (or `decision`, one call for a whole
+decision period, chipmunk included), reading pymunk's bulk body array and
 filling its bulk force array directly. Their many inputs travel packed — per-wheel blocks
 (rows named by the ``W_*`` and ``S_*`` constants below) and one scalar vector (``P_*``) — since
 each argument of a compiled call costs ~50 ns to dispatch.
@@ -25,6 +26,8 @@ import math
 import numba
 import numpy as np
 from numpy.typing import NDArray
+
+from robosoccer.physics import native
 
 Array = NDArray[np.float64]
 
@@ -397,3 +400,74 @@ def control_period(
     for i in range(recharge.shape[0]):
         recharge[i] = max(recharge[i] - dt, 0.0)
         pause[i] = max(pause[i] - dt, 0.0)
+
+
+@numba.njit(cache=True)
+def decision(
+    addresses: NDArray[np.int64],
+    controls: int,
+    substeps: int,
+    pwm_row: int,
+    slip_row: int,
+    physics_dt: float,
+    bulk_state: Array,
+    bulk_rows: NDArray[np.int64],
+    read_fields: NDArray[np.int64],
+    write_fields: NDArray[np.int64],
+    records: Array,
+    pose: Array,
+    velocity: Array,
+    ball_position: Array,
+    ball_velocity: Array,
+    wheel_const: Array,
+    wheel_state: Array,
+    noise: NDArray[np.float64],
+    params: Array,
+    com: Array,
+    ball_of: NDArray[np.int64],
+    handler_on: NDArray[np.bool_],
+    handler_pause: Array,
+    handler_active: NDArray[np.bool_],
+    ir_out: NDArray[np.bool_],
+    robot_force: Array,
+    robot_torque: Array,
+    ball_force: Array,
+    counts: Array,
+    measured_rpm: Array,
+    closed_loop: NDArray[np.bool_],
+    target: Array,
+    setpoint: Array,
+    stopping: NDArray[np.bool_],
+    bench: NDArray[np.bool_],
+    pid_pwm: Array,
+    pid_error: Array,
+    pid_integral: Array,
+    pwm_out: Array,
+    recharge: Array,
+) -> None:
+    """A whole decision period in one call: ``controls`` × (`control_period`, then
+    ``substeps`` × (bulk read, `physics_step`, bulk write, chipmunk step)), calling chipmunk
+    through `robosoccer.physics.native` at ``addresses`` (`robosoccer.physics.world.World.native`).
+    The same calls in the same order as `robosoccer.simulation.Simulation`'s Python loop, so
+    the same numbers bit for bit; kicks are not handled here (the caller falls back to Python
+    when a kick is commanded)."""
+    a = addresses
+    for period in range(controls):
+        control_period(
+            wheel_state, counts, measured_rpm, closed_loop, target, setpoint, stopping, bench, pid_pwm, pid_error,
+            pid_integral, noise, params, pwm_out, recharge, handler_pause, period, pwm_row,
+        )
+        for substep in range(substeps):
+            native.each_body(
+                a[native.EACH_BODY], a[native.SPACE], a[native.READ_ITERATOR], a[native.READ_DATA], a[native.READ_COUNT]
+            )
+            physics_step(
+                bulk_state, bulk_rows, read_fields, write_fields, records, pose, velocity, ball_position,
+                ball_velocity, wheel_const, wheel_state, noise, params, com, ball_of, handler_on, handler_pause,
+                handler_active, ir_out, robot_force, robot_torque, ball_force, period, slip_row + substep,
+            )
+            native.each_body(
+                a[native.EACH_BODY], a[native.SPACE], a[native.WRITE_ITERATOR], a[native.WRITE_DATA],
+                a[native.WRITE_COUNT],
+            )
+            native.space_step(a[native.SPACE_STEP], a[native.SPACE], physics_dt)

@@ -22,6 +22,7 @@ import pymunk.batch
 from numpy.typing import NDArray
 
 from robosoccer.ball import BallSpec
+from robosoccer.physics import native
 from robosoccer.robot.shape import chassis_outline
 from robosoccer.robot.spec import RobotSpec
 
@@ -85,6 +86,12 @@ class _Channel:
         """Read every body into ``array`` (a getter) or set every body from it (a setter)."""
         self._floats.num = 0
         self._each_body(self._space, self._iterate, self._data)
+
+    def addresses(self) -> tuple[int, int, int]:
+        """(iterator function, argument struct, its float array's fill count) as integers, for
+        `robosoccer.physics.native.each_body`."""
+        ffi = pymunk.batch.ffi  # type: ignore[attr-defined]
+        return tuple(int(ffi.cast("uintptr_t", x)) for x in (self._iterate, self._data, self._floats))  # type: ignore[return-value]
 
 
 def _as_slice(rows: NDArray[np.intp]) -> slice | NDArray[np.intp]:
@@ -268,6 +275,21 @@ class World:
     def step(self, dt: float) -> None:
         """Advance the space by ``dt`` seconds (forces are cleared afterwards by pymunk)."""
         self._space.step(dt)
+
+    def native(self) -> NDArray[np.int64]:
+        """The addresses compiled code needs to read, write and step this world by itself
+        (entries named in `robosoccer.physics.native`; valid while this `World` lives and its
+        bodies stay as they are — `bulk` changes identity when they do)."""
+        ffi, lib = pymunk.batch.ffi, pymunk.batch.lib  # type: ignore[attr-defined]
+        bulk = self.bulk()
+        addresses = np.zeros(native.ADDRESSES, dtype=np.int64)
+        addresses[native.EACH_BODY] = int(ffi.cast("uintptr_t", ffi.addressof(lib, "cpSpaceEachBody")))
+        addresses[native.SPACE_STEP] = int(ffi.cast("uintptr_t", ffi.addressof(lib, "cpSpaceStep")))
+        addresses[native.SPACE] = int(ffi.cast("uintptr_t", self._space._space))
+        read, write = bulk.reader.addresses(), bulk.writer.addresses()
+        addresses[[native.READ_ITERATOR, native.READ_DATA, native.READ_COUNT]] = read
+        addresses[[native.WRITE_ITERATOR, native.WRITE_DATA, native.WRITE_COUNT]] = write
+        return addresses
 
     # -- placing --------------------------------------------------------------------------
 

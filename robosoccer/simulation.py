@@ -33,10 +33,6 @@ from robosoccer.units import GRAVITY, RAD_S_TO_RPM
 
 Array = NDArray[np.float64]
 
-_STOP_TARGETS = targets(STOP, RobotSpec().motion)
-"""State 0's wheel targets (they do not depend on the `MotionSpec`)."""
-
-
 @dataclass(frozen=True, slots=True)
 class RobotPlacement:
     """Where a robot starts: world metres and radians CCW."""
@@ -184,6 +180,21 @@ class Simulation:
         self._physics_dt = 1.0 / self.rates.physics_hz
         self._control_dt = 1.0 / self.rates.control_hz
         self._params = self._pack_params()
+        motion = spec.motion
+        self._motion = np.zeros(kernel.MOTION_FIELDS)
+        for index, value in (
+            (kernel.M_STATE2_HEADING_MIN, motion.state2_heading_min_deg),
+            (kernel.M_STATE2_HEADING_MAX, motion.state2_heading_max_deg),
+            (kernel.M_STATE2_PWM_MIN, motion.state2_pwm_min),
+            (kernel.M_STATE2_PWM_MAX, motion.state2_pwm_max),
+            (kernel.M_STATE3_HEADING_MIN, motion.state3_heading_min_deg),
+            (kernel.M_STATE3_HEADING_MAX, motion.state3_heading_max_deg),
+            (kernel.M_STATE3_SPEED_MIN, motion.state3_speed_min_rpm),
+            (kernel.M_STATE4_INNER_RATIO, motion.state4_inner_ratio),
+            (kernel.M_STATE4_DEFAULT_SPEED, motion.state4_default_speed_rpm),
+        ):
+            self._motion[index] = value
+        self._command_block = np.zeros((n, kernel.COMMAND_FIELDS))
         self._bulk: Bulk | None = None
         self.native = True
         """Run whole decision periods compiled (`kernel.decision`); False: the Python loop
@@ -248,18 +259,16 @@ class Simulation:
 
     def set_commands(self, commands: Sequence[Command]) -> None:
         """`set_command` for every robot at once (one validated command each, robot order):
-        the same targets, written to the motion layers' arrays in one go per array."""
-        motion = self.spec.motion
-        wheels = [_STOP_TARGETS if command is STOP else targets(command, motion) for command in commands]
+        the five-state controller compiled (`robosoccer.physics.kernel.targets`, the same
+        targets as `robosoccer.robot.motion.targets`), written to the motion layers' arrays."""
         self.commands = list(commands)
-        self.closed_loop[:] = [w.closed_loop for w in wheels]
-        self.target[:] = [w.value for w in wheels]
-        self.handler_on[:] = [w.handler_on for w in wheels]
-        self._stopping[:] = [command.state == 0 for command in commands]
-        kicks = [command.kick for command in commands]
-        self._kicks[:] = kicks
-        self._kicking = any(kick > 0 for kick in kicks)
-        self._bench[:] = False
+        rows = [(c.state, c.heading_deg, c.speed_rpm, c.handler, c.kick) for c in self.commands]
+        self._command_block[:] = rows
+        kernel.targets(
+            self._command_block, self._motion, self.closed_loop, self.target, self.handler_on, self._stopping,
+            self._kicks, self._bench,
+        )
+        self._kicking = any(row[4] > 0 for row in rows)
 
     def set_wheel_setpoints(self, index: int, rpm: tuple[float, float, float]) -> None:
         """Bench test: bypass robot ``index``'s motion controller and step its wheel PIDs'

@@ -471,3 +471,80 @@ def decision(
                 a[native.WRITE_COUNT],
             )
             native.space_step(a[native.SPACE_STEP], a[native.SPACE], physics_dt)
+
+
+# Columns of the command block ``commands`` (n, COMMAND_FIELDS) of `targets`.
+C_STATE, C_HEADING, C_SPEED, C_HANDLER, C_KICK = range(5)
+COMMAND_FIELDS = 5
+# Entries of the motion vector ``motion`` of `targets` (`robosoccer.robot.spec.MotionSpec`).
+(
+    M_STATE2_HEADING_MIN, M_STATE2_HEADING_MAX, M_STATE2_PWM_MIN, M_STATE2_PWM_MAX, M_STATE3_HEADING_MIN,
+    M_STATE3_HEADING_MAX, M_STATE3_SPEED_MIN, M_STATE4_INNER_RATIO, M_STATE4_DEFAULT_SPEED,
+) = range(9)
+MOTION_FIELDS = 9
+
+
+@numba.njit(cache=True)
+def targets(
+    commands: Array,
+    motion: Array,
+    closed_loop: NDArray[np.bool_],
+    target: Array,
+    handler_on: NDArray[np.bool_],
+    stopping: NDArray[np.bool_],
+    kicks: Array,
+    bench: NDArray[np.bool_],
+) -> None:
+    """The five-state motion controller for every robot's command at once: the same wheel
+    targets as `robosoccer.robot.motion.targets` (paper eqs. 1–8; tests compare the two), into
+    the motion layers' arrays. ``commands``: one row per robot (``C_*`` columns, the handler as
+    0/1); ``motion``: the `MotionSpec` numbers (``M_*``)."""
+    m = motion
+    for i in range(commands.shape[0]):
+        state = int(commands[i, C_STATE])
+        heading = commands[i, C_HEADING]
+        speed = commands[i, C_SPEED]
+        handler = commands[i, C_HANDLER] != 0.0
+        a = b = c = 0.0
+        closed = True
+        if state == 1:  # eqs. (1)-(3)
+            a = speed * math.cos(math.radians(150.0 - heading))
+            b = speed * math.cos(math.radians(30.0 - heading))
+            c = speed * math.cos(math.radians(270.0 - heading))
+        elif state == 2:  # eq. (4)
+            closed = False
+            h = abs(heading)
+            if h >= m[M_STATE2_HEADING_MIN]:
+                span = m[M_STATE2_HEADING_MAX] - m[M_STATE2_HEADING_MIN]
+                pwm = (h - m[M_STATE2_HEADING_MIN]) * (m[M_STATE2_PWM_MAX] - m[M_STATE2_PWM_MIN]) / span
+                pwm += m[M_STATE2_PWM_MIN]
+                a = b = c = -math.copysign(pwm, heading)
+        elif state == 3:  # eqs. (5)-(8)
+            h = abs(heading)
+            if h < m[M_STATE3_HEADING_MIN]:
+                slow = speed
+            else:
+                span = m[M_STATE3_HEADING_MAX] - m[M_STATE3_HEADING_MIN]
+                slow = (h - m[M_STATE3_HEADING_MIN]) * (m[M_STATE3_SPEED_MIN] - speed) / span + speed
+            if heading > 0:
+                a, b = -speed, slow
+            else:
+                a, b = -slow, speed
+        elif state == 4:  # rotation about the held ball
+            handler = True
+            if heading != 0:
+                fast = speed if speed > 0 else m[M_STATE4_DEFAULT_SPEED]
+                slow = m[M_STATE4_INNER_RATIO] * fast
+                if heading > 0:
+                    a, b, c = -slow, 0.0, -fast
+                else:
+                    a, b, c = 0.0, slow, fast
+        for j in range(3):
+            closed_loop[i, j] = closed
+        target[i, 0] = a
+        target[i, 1] = b
+        target[i, 2] = c
+        handler_on[i] = handler
+        stopping[i] = state == 0
+        kicks[i] = commands[i, C_KICK]
+        bench[i] = False

@@ -96,3 +96,33 @@ def test_kernel_control_matches_encoder_and_pid_reference() -> None:
     np.testing.assert_array_equal(counts_k, new_counts)
     np.testing.assert_allclose(meas_k, measured, rtol=1e-12)
     np.testing.assert_allclose(out, expected, rtol=1e-12, atol=1e-12)
+
+
+def test_kernel_targets_match_the_five_state_controller() -> None:
+    from robosoccer.command import STATE_HEADING_LIMITS_DEG, Command
+    from robosoccer.robot.motion import targets
+    from robosoccer.simulation import RobotPlacement, Simulation
+
+    rng = np.random.default_rng(8)
+    commands = []
+    for state in range(5):
+        low, high = STATE_HEADING_LIMITS_DEG[state]
+        edges = [0.0, low, high, 1.0, -1.0, 0.5, -0.5, 90.0, -90.0]
+        for raw in [*edges, *rng.uniform(low, high, 12)]:
+            heading = float(min(max(raw, low), high))
+            for speed in (0.0, 1.0, float(rng.uniform(0, 350)), 350.0):
+                commands.append(Command(state, heading, speed, bool(rng.integers(0, 2)), float(rng.uniform(0, 1))))
+    sim = Simulation(RobotSpec(), [RobotPlacement(0.0, 0.0)] * len(commands), np.random.default_rng(0))
+    sim.set_commands(commands)
+    motion = RobotSpec().motion
+    for i, command in enumerate(commands):
+        wheel = targets(command, motion)
+        assert tuple(sim.closed_loop[i]) == wheel.closed_loop, command
+        assert tuple(sim.target[i]) == wheel.value, command  # bit for bit
+        assert bool(sim.handler_on[i]) == wheel.handler_on, command
+    reference = Simulation(RobotSpec(), [RobotPlacement(0.0, 0.0)] * len(commands), np.random.default_rng(0))
+    for i, command in enumerate(commands):
+        reference.set_command(i, command)
+    for name in ("closed_loop", "target", "handler_on", "_stopping", "_kicks", "_bench"):
+        np.testing.assert_array_equal(getattr(sim, name), getattr(reference, name), err_msg=name)
+    assert sim._kicking == reference._kicking

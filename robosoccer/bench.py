@@ -55,11 +55,17 @@ class Figure:
     note: str = ""
 
     def to_json(self) -> dict[str, Any]:
+        """The figure as JSON values (a figure that could not be measured has nulls: strict
+        JSON has no NaN)."""
+
+        def number(value: float) -> float | None:
+            return None if math.isnan(value) else value
+
         return {
             "unit": self.unit,
-            "median": self.median,
-            "min": self.low,
-            "max": self.high,
+            "median": number(self.median),
+            "min": number(self.low),
+            "max": number(self.high),
             "runs": self.runs,
             "note": self.note,
         }

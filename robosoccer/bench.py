@@ -12,9 +12,9 @@ Figures (stable names in ``--json``):
   referee) per physics step, the strategies' own time left out; ``engine_to_pymunk`` its
   ratio to the bare step; ``match_step_us`` the same with the baseline strategies included;
 - ``rtf_<match>_local``: real-time factor (simulated s per wall s) of headless matches;
-- ``rtf_5v5_zenoh`` / ``rtf_5v5_zenoh_spawn``: the same over the zenoh link in the overlapped
-  lockstep (controllers in this process / one process each); ``rtf_5v5_zenoh_spawn_naive``
-  with ``latency=0``, the simulator waiting for the controllers every decision;
+- ``rtf_5v5_zenoh`` / ``rtf_5v5_zenoh_spawn``: the same over the zenoh link in lockstep
+  (controllers in this process / one process each); ``rtf_5v5_zenoh_spawn_overlapped`` in the
+  overlapped lockstep (``latency=1``: the controllers think while the physics steps);
 - ``env_steps_per_s``: PettingZoo parallel env steps per second, 3v3, random actions;
 - ``peak_rss_mb_5v5``: peak resident memory of a process playing a 5v5 match;
 - ``us_per_robot_decision_<match>``: engine µs per robot per decision (constant cost per
@@ -232,9 +232,13 @@ def bench(quick: bool = False, progress: Callable[[str], None] | None = None) ->
     from robosoccer.transport.config import LinkConfig
 
     for label, link, what in (
-        ("rtf_5v5_zenoh", LinkConfig(transport="zenoh"), "overlapped lockstep, controllers in process"),
-        ("rtf_5v5_zenoh_spawn", LinkConfig(transport="zenoh", spawn=True), "overlapped lockstep, 10 processes"),
-        ("rtf_5v5_zenoh_spawn_naive", LinkConfig(transport="zenoh", spawn=True, latency=0), "naive lockstep"),
+        ("rtf_5v5_zenoh", LinkConfig(transport="zenoh"), "lockstep, controllers in process"),
+        ("rtf_5v5_zenoh_spawn", LinkConfig(transport="zenoh", spawn=True), "lockstep, 10 processes"),
+        (
+            "rtf_5v5_zenoh_spawn_overlapped",
+            LinkConfig(transport="zenoh", spawn=True, latency=1),
+            "overlapped lockstep (--latency 1), 10 processes",
+        ),
     ):
         note(f"real-time factor 5v5 over zenoh: {what}")
         values = [run_match_rtf("5v5", seconds, link=link) for _ in range(max(2, reps - 2))]

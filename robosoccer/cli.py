@@ -416,10 +416,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--latency",
         type=int,
         choices=(0, 1),
-        default=1,
+        default=0,
         metavar="N",
-        help="lockstep: decisions until a command acts; 1 (default) overlaps the controllers' thinking "
-        "with the physics, as on the real robot; 0 waits for them every decision",
+        help="lockstep: decisions until a command acts; 0 (default) waits for the controllers every "
+        "decision; 1 overlaps their thinking with the physics (a frame late, as on a real robot; faster)",
     )
     link.add_argument(
         "--watchdog",

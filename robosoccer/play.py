@@ -86,8 +86,8 @@ def run_match(
     ``link`` says how the main controllers are reached (default: called in this process, the
     fast path; `LinkConfig` for zenoh, spawned processes, real time). The record does not depend
     on the link: with every controller answering in time it is byte-identical. In lockstep with
-    `LinkConfig.latency` 1 (the default) each decision's commands act in the next decision
-    period, so the exchange with the controllers overlaps the physics (see `robosoccer.transport.link`). Wall time (and
+    `LinkConfig.latency` 1 each decision's commands act in the next decision period, so the
+    exchange with the controllers overlaps the physics (see `robosoccer.transport.link`). Wall time (and
     so the real-time factor) counts the match itself, not the controllers' start-up.
     """
     specs = {"cyan": cyan or config.cyan, "magenta": magenta or config.magenta}

@@ -65,12 +65,13 @@ class LinkConfig:
     """The key namespace (default: the match name)."""
     join_timeout: float = DEFAULT_JOIN_TIMEOUT_S
     resend: float = DEFAULT_RESEND_S
-    latency: int = 1
-    """Lockstep: decision periods between a sense and the period its command acts in. 1 (the
-    default): the robot acts on the previous decision, as the real robot does, and the exchange
-    with the controllers runs while the physics steps (the overlapped lockstep); 0: a command
-    acts in the period of its own sense, the simulator idle while the controllers think.
-    Real time ignores it (commands act when they arrive)."""
+    latency: int = 0
+    """Lockstep: decision periods between a sense and the period its command acts in. 0 (the
+    default): a command acts in the period of its own sense, the simulator idle while the
+    controllers think. 1: the overlapped lockstep — the robot acts on the previous decision, as
+    a real robot whose command arrives a frame late, and the exchange with the controllers runs
+    while the physics steps (faster over zenoh). Real time ignores it (commands act when they
+    arrive)."""
 
     def __post_init__(self) -> None:
         require(self.transport in TRANSPORTS, f"transport must be one of {TRANSPORTS}, got {self.transport!r}")

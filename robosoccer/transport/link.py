@@ -1,7 +1,8 @@
 """`Link`: how the match loop reaches the robots' main controllers, and the local fast path.
 
 The headless runner (`robosoccer.play.run_match`) drives every link the same way. In the
-default overlapped lockstep (`LinkConfig.latency` 1), once per decision k:
+overlapped lockstep (`LinkConfig.latency` 1, ``robosoccer play --latency 1``), once per
+decision k:
 
     request(senses)   phase *sense* done: hand each main controller its `Sense` k (zenoh: publish)
     advance           the physics of period k runs on the commands decided from sense k-1
@@ -12,8 +13,8 @@ default overlapped lockstep (`LinkConfig.latency` 1), once per decision k:
 
 So the controllers think while the physics steps, and a robot acts on the previous decision, as
 the real robot does (its main controller's command arrives after the frame it was computed
-from). With latency 0 the runner calls ``collect()`` before ``advance`` and books the previous
-period while the controllers think; with real time the wall clock paces it.
+from). With latency 0 (the default) the runner calls ``collect()`` before ``advance`` and books
+the previous period while the controllers think; with real time the wall clock paces it.
 `LocalLink` calls the strategies in this process; `robosoccer.transport.zenoh_link.ZenohLink`
 goes over zenoh. Both run the same `MotionInput` per robot and `Match.decide`, so for the same
 commands they apply the same commands and write the same record. No zenoh in this module.

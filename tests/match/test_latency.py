@@ -1,5 +1,6 @@
-"""The lockstep's latency: with 1 (the default) a decision's command acts in the next period,
-as on the real robot; with 0 in its own. The record tells which command acted when."""
+"""The lockstep's latency: with 0 (the default) a decision's command acts in its own period;
+with 1 (the overlapped lockstep) in the next, as on a real robot. The record tells which
+command acted when."""
 
 from __future__ import annotations
 
@@ -54,7 +55,10 @@ def test_a_command_acts_latency_decisions_after_its_sense(tmp_path: Path, latenc
 
 def test_the_first_period_of_an_overlapped_match_is_state_0(tmp_path: Path) -> None:
     path = tmp_path / "first.rsrec"
-    run_match(load_match("1v1"), 3, duration=0.1, cyan="tests.match.test_latency:Clocked", record=path)
+    run_match(
+        load_match("1v1"), 3, duration=0.1, cyan="tests.match.test_latency:Clocked", record=path,
+        link=LinkConfig(latency=1),
+    )
     record = read_record(path)
     assert record.header is not None and record.header["latency"] == 1
     first = next(e for e in record.entries if e["k"] == "tick")
@@ -64,3 +68,10 @@ def test_the_first_period_of_an_overlapped_match_is_state_0(tmp_path: Path) -> N
 def test_latency_is_zero_or_one() -> None:
     with pytest.raises(ValueError, match="latency"):
         LinkConfig(latency=2)
+
+
+def test_the_default_is_latency_0_and_the_record_says_so(tmp_path: Path) -> None:
+    path = tmp_path / "default.rsrec"
+    run_match(load_match("1v1"), 3, duration=0.1, record=path)
+    record = read_record(path)
+    assert record.header is not None and record.header["latency"] == 0

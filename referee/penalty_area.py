@@ -96,11 +96,12 @@ class _AreaRule:
         at_low: list[RobotView] = []
         at_high: list[RobotView] = []
         for v in snap.robots:
-            if v.is_goalkeeper and not keepers_count:
+            x = v.x
+            if low < x < high or (v.is_goalkeeper and not keepers_count):  # midfield (most), or exempt
                 continue
-            if v.x <= low and v.team is low_team:
+            if x <= low and v.team is low_team:
                 at_low.append(v)
-            if v.x >= high and v.team is high_team:
+            if x >= high and v.team is high_team:
                 at_high.append(v)
         found = [(-1, at_low), (1, at_high)] if low_team is Team.CYAN else [(1, at_high), (-1, at_low)]
         return [(side, near) for side, near in found if near]

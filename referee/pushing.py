@@ -38,12 +38,17 @@ def _contacts(robots: Sequence[RobotView], contact: float) -> list[tuple[RobotVi
     """
     reach = contact + _SLACK
     ordered = sorted(robots, key=_X)
-    if math.isnan(sum(map(_X, ordered))):
+    xs = list(map(_X, ordered))
+    if math.isnan(sum(xs)):
         ordered, reach = list(robots), math.inf
+        xs = list(map(_X, ordered))
     found = []
-    for i, a in enumerate(ordered):
-        ax, ay = a.x, a.y
-        limit = ax + reach
+    for i in range(len(ordered) - 1):
+        limit = xs[i] + reach
+        if xs[i + 1] >= limit:  # the next robot along x is already too far (most robots)
+            continue
+        a = ordered[i]
+        ax, ay = xs[i], a.y
         for b in ordered[i + 1 :]:
             if b.x >= limit:
                 break
@@ -81,6 +86,8 @@ class PushingRule:
                     pair = (mover.key, other.key)
                     active[pair] = self._since.get(pair, snap.t)
         self._since = active
+        if not active:  # nobody pushing (most ticks)
+            return []
         due = sorted(
             (since, pusher[0].order, pusher[1], pusher, pushed)
             for (pusher, pushed), since in active.items()

@@ -104,16 +104,22 @@ class Referee:
     def step(self, snap: Snapshot, dt: float) -> tuple[GameState, list[Event]]:
         """Advance by ``dt`` seconds with the world in ``snap``; returns (state, applied events)."""
         state = elapse(self._state, dt)
+        mode = state.mode
+        pitch, rules = self.pitch, self.rules
         applied: list[Event] = []
         for rule in self.detectors:
-            if state.mode not in rule.modes:
+            if mode not in rule.modes:
                 rule.reset()
                 continue
-            for event in rule.check(state, snap, self.pitch, self.rules):
-                new = advance(state, event, self.pitch, self.rules)
+            events = rule.check(state, snap, pitch, rules)
+            if not events:  # most rules, most ticks
+                continue
+            for event in events:
+                new = advance(state, event, pitch, rules)
                 if new != state:
                     applied.append(event)
                     state = new
+            mode = state.mode
         self._state = state
         return state, applied
 

@@ -26,12 +26,14 @@ move, only the restarting team may touch the ball until it is in play.
 
 from __future__ import annotations
 
+import dataclasses
+import inspect
 import math
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, fields
 from enum import StrEnum
-from typing import Any
+from typing import Any, TypeVar
 
 from robosoccer.config import require
 
@@ -40,6 +42,66 @@ _LARGEST = sys.float_info.max
 
 GOALKEEPER_NUMBER = 0
 """The robot number that keeps goal when nothing else says so."""
+
+_T = TypeVar("_T")
+
+
+def slot_constructor(cls: type[_T], *, unchecked: bool = False) -> Callable[..., _T]:
+    """A faster ``cls(*values)`` for a frozen slots dataclass without ``__post_init__`` whose
+    ``__init__`` takes just its init fields. Arguments are positional, in field order; fields
+    outside ``__init__`` get their (plain) default. The object is the same, field by field.
+    With ``unchecked`` the class may have a ``__post_init__``, which is *not* run: for callers
+    whose values are already valid (`GameState.with_times`).
+
+    A frozen ``__init__`` stores every field through ``object.__setattr__``. Here the object is
+    born an instance of a plain *twin* class with the same slots — same names, hence the same
+    memory layout — filled by ordinary attribute stores, then given its real class
+    (``obj.__class__ = cls``, which CPython allows between classes of one layout): about a third
+    of the cost. The twin is tried once here; if the object it makes does not read back every
+    value through ``cls``, each slot is filled through its descriptor instead (half the cost of
+    ``__init__``)."""
+    fields = dataclasses.fields(cls)  # type: ignore[arg-type]
+    names = [f.name for f in fields if f.init]
+    require(
+        "__slots__" in cls.__dict__
+        and (unchecked or not hasattr(cls, "__post_init__"))
+        and list(inspect.signature(cls).parameters) == names,
+        f"{cls.__name__} must be a slots dataclass taking just its fields, without __post_init__",
+    )
+    fixed = {f.name: f.default for f in fields if not f.init}
+    require(dataclasses.MISSING not in fixed.values(), f"{cls.__name__}'s non-init fields need plain defaults")
+    scope: dict[str, Any] = {"_new": object.__new__, "_cls": cls}
+    scope["_twin"] = type(f"_{cls.__name__}Twin", (), {"__slots__": cls.__dict__["__slots__"]})
+    scope.update({f"_fixed_{name}": value for name, value in fixed.items()})
+    values = {**{name: name for name in names}, **{name: f"_fixed_{name}" for name in fixed}}
+    """Each slot's value in the generated code: an argument, or a default from the scope."""
+    header = f"def make({', '.join(names)}):\n"
+    stores = "".join(f"    obj.{name} = {value}\n" for name, value in values.items())
+    make = _compile_maker(f"{header}    obj = _new(_twin)\n{stores}    obj.__class__ = _cls\n    return obj\n", scope)
+    if not _builds(make, cls, names, fixed):
+        scope.update({f"_set_{name}": cls.__dict__[name].__set__ for name in values})
+        stores = "".join(f"    _set_{name}(obj, {value})\n" for name, value in values.items())
+        make = _compile_maker(f"{header}    obj = _new(_cls)\n{stores}    return obj\n", scope)
+    make.__doc__ = f"``{cls.__name__}(*values)``, faster (see `slot_constructor`)."
+    return make
+
+
+def _compile_maker(source: str, scope: dict[str, Any]) -> Callable[..., Any]:
+    """The function ``make`` defined by ``source``, with ``scope`` as its globals."""
+    exec(source, scope)
+    maker: Callable[..., Any] = scope["make"]
+    return maker
+
+
+def _builds(make: Callable[..., Any], cls: type, names: Sequence[str], fixed: dict[str, Any]) -> bool:
+    """Whether ``make`` returns a ``cls`` holding the values it was given (and ``fixed``'s)."""
+    given = [object() for _ in names]
+    try:
+        obj = make(*given)
+    except TypeError:  # the twin's layout was refused
+        return False
+    expected = {**dict(zip(names, given, strict=True)), **fixed}
+    return type(obj) is cls and all(getattr(obj, name) is value for name, value in expected.items())
 
 
 class Team(StrEnum):
@@ -285,19 +347,18 @@ class GameState:
             raise ValueError("clock must be >= 0")
         if not 0.0 <= mode_time <= _LARGEST:
             raise ValueError("mode_time must be >= 0")
-        new: GameState = object.__new__(GameState)
-        put = object.__setattr__  # the way a frozen dataclass's own __init__ sets its fields
-        put(new, "mode", self.mode)
-        put(new, "score", self.score)
-        put(new, "clock", clock)
-        put(new, "half", self.half)
-        put(new, "next_mode", self.next_mode)
-        put(new, "restart_team", self.restart_team)
-        put(new, "restart_spot", self.restart_spot)
-        put(new, "mode_time", mode_time)
-        put(new, "last_touch", self.last_touch)
-        put(new, "ball_start", self.ball_start)
-        return new
+        return _unchecked_state(
+            self.mode,
+            self.score,
+            clock,
+            self.half,
+            self.next_mode,
+            self.restart_team,
+            self.restart_spot,
+            mode_time,
+            self.last_touch,
+            self.ball_start,
+        )
 
     @property
     def pending_mode(self) -> PlayMode | None:
@@ -339,6 +400,10 @@ class GameState:
             "last_touch": None if self.last_touch is None else [str(self.last_touch[0]), self.last_touch[1]],
             "ball_start": None if self.ball_start is None else list(self.ball_start),
         }
+
+
+_unchecked_state = slot_constructor(GameState, unchecked=True)
+"""``GameState(*values)`` without its checks, for values already known valid (`GameState.with_times`)."""
 
 
 @dataclass(frozen=True, slots=True, init=False)

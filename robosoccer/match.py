@@ -27,7 +27,16 @@ import numpy as np
 
 from referee import Referee
 from robosoccer.command import STOP, Command
-from robosoccer.game import Event, GameState, PlayMode, RobotView, Snapshot, Team, attack_direction
+from robosoccer.game import (
+    Event,
+    GameState,
+    PlayMode,
+    RobotView,
+    Snapshot,
+    Team,
+    attack_direction,
+    slot_constructor,
+)
 from robosoccer.match_config import MatchConfig
 from robosoccer.pitch import wall_segments
 from robosoccer.sense import MatchInfo, RefereeView, Sense
@@ -44,6 +53,14 @@ QUIET_EVENTS = frozenset({"touch"})
 """Event kinds too frequent to show as the referee's last call."""
 TOUCH_MARGIN = 0.02
 """A robot touches the ball when the ball's centre is within robot radius + ball radius + this, m."""
+
+_MODE_NAMES: dict[PlayMode, str] = {mode: mode.value for mode in PlayMode}
+"""Each play mode's name (its ``value``), looked up without the enum's ``value`` property."""
+_CYAN, _MAGENTA = Team.CYAN.value, Team.MAGENTA.value
+"""The teams' names, as `Sense` consumers key them."""
+_referee_view = slot_constructor(RefereeView)
+_robot_view = slot_constructor(RobotView)
+_snapshot = slot_constructor(Snapshot)
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,13 +193,7 @@ class Match:
     def observe(self) -> list[Sense]:
         """Phase *sense*: one `Sense` per robot, in `robots` order."""
         sim = self.sim
-        half = self.state.half
-        forward: dict[str, bool] = {}
-        views: dict[str, RefereeView] = {}
-        for team in (Team.CYAN, Team.MAGENTA):
-            name = team.value
-            forward[name] = attack_direction(team, half) > 0
-            views[name] = self._referee_view(team, forward[name])
+        forward = self._attacks_positive_x[self.state.half]
         bx, by = sim.ball_position[0].tolist()
         return self.perception.sense(
             self.time,
@@ -191,8 +202,13 @@ class Match:
             sim.ir.tolist(),
             (bx, by),
             attacks_positive_x=forward,
-            referee=views,
+            referee=self._referee_views(forward[_CYAN]),
         )
+
+    @cached_property
+    def _attacks_positive_x(self) -> dict[int, dict[str, bool]]:
+        """Per half (1, 2): per team name, whether the team attacks +x (`attack_direction`)."""
+        return {half: {team.value: attack_direction(team, half) > 0 for team in Team} for half in (1, 2)}
 
     @cached_property
     def _sense_ids(self) -> tuple[tuple[str, int], ...]:
@@ -257,28 +273,33 @@ class Match:
         event = Event(self.time, kind, robot.team, robot.number, x, y, detail[:200])
         self.events.append(event)
 
-    def _referee_view(self, team: Team, forward: bool) -> RefereeView:
+    def _referee_views(self, cyan_forward: bool) -> dict[str, RefereeView]:
+        """The referee box as each team hears it now, by team name: scores as (own, opponent),
+        the restart as "own" / "opponent" / None, its spot in the team's frame. Cyan attacks +x
+        if ``cyan_forward`` (magenta then attacks −x)."""
         state = self.state
-        score = state.score
-        own = score[0] if team == Team.CYAN else score[1]
-        opp = score[1] if team == Team.CYAN else score[0]
-        restart = None
-        if state.restart_team is not None:
-            restart = "own" if state.restart_team == team else "opponent"
-        spot = None
-        if state.restart_spot is not None:
-            sx, sy = state.restart_spot
-            spot = (sx, sy) if forward else (-sx, -sy)
-        return RefereeView(
-            mode=state.mode.value,
-            own_score=own,
-            opponent_score=opp,
-            clock=state.clock,
-            half=state.half,
-            restart=restart,
-            restart_spot=spot,
-            stopped=self.referee.stopped,
-        )
+        mode = _MODE_NAMES[state.mode]
+        cyan_score, magenta_score = state.score
+        clock, half, stopped = state.clock, state.half, self.referee.stopped
+        restart_team = state.restart_team
+        cyan_restart = magenta_restart = None
+        if restart_team is not None:
+            cyan_restart = "own" if restart_team == Team.CYAN else "opponent"
+            magenta_restart = "own" if restart_team == Team.MAGENTA else "opponent"
+        spot = state.restart_spot
+        ahead = behind = None  # the spot in the frame of the team attacking +x, and of the other
+        if spot is not None:
+            sx, sy = spot
+            ahead, behind = (sx, sy), (-sx, -sy)
+        cyan_spot, magenta_spot = (ahead, behind) if cyan_forward else (behind, ahead)
+        return {
+            _CYAN: _referee_view(
+                mode, cyan_score, magenta_score, clock, half, cyan_restart, cyan_spot, stopped
+            ),
+            _MAGENTA: _referee_view(
+                mode, magenta_score, cyan_score, clock, half, magenta_restart, magenta_spot, stopped
+            ),
+        }
 
     def _snapshot(self) -> Snapshot:
         """The world now as the referee sees it: ball, every robot, and who touches the ball.
@@ -287,18 +308,29 @@ class Match:
         floats at once; per-element ``float(array[i, j])`` reads cost far more).
         """
         sim = self.sim
-        reach = self.config.robot.radius + self.config.ball.radius + TOUCH_MARGIN
+        reach = self._touch_reach
         bx, by = sim.ball_position[0].tolist()
         bvx, bvy = sim.ball_velocity[0].tolist()
         views = []
         touching = []
-        for r, (x, y, angle), (vx, vy, _), held in zip(
-            self.robots, sim.pose.tolist(), sim.velocity.tolist(), sim.ir.tolist(), strict=True
+        for (team, number, keeper), (x, y, angle), (vx, vy, _), held in zip(
+            self._view_ids, sim.pose.tolist(), sim.velocity.tolist(), sim.ir.tolist(), strict=True
         ):
-            views.append(RobotView(r.team, r.number, x, y, angle, vx, vy, held, r.number == 0))
-            if held or math.hypot(bx - x, by - y) < reach:
-                touching.append((r.team, r.number))
-        return Snapshot(self.time, bx, by, bvx, bvy, tuple(views), tuple(touching))
+            views.append(_robot_view(team, number, x, y, angle, vx, vy, held, keeper))
+            # |dx| or |dy| >= reach makes the distance >= reach (hypot is faithfully rounded)
+            if held or (abs(bx - x) < reach and abs(by - y) < reach and math.hypot(bx - x, by - y) < reach):
+                touching.append((team, number))
+        return _snapshot(self.time, bx, by, bvx, bvy, tuple(views), tuple(touching))
+
+    @cached_property
+    def _view_ids(self) -> tuple[tuple[Team, int, bool], ...]:
+        """Each robot's (team, number, is goalkeeper) in `robots` order, as `RobotView` takes them."""
+        return tuple((r.team, r.number, r.number == 0) for r in self.robots)
+
+    @cached_property
+    def _touch_reach(self) -> float:
+        """Ball-centre distance within which a robot touches the ball, m (see `TOUCH_MARGIN`)."""
+        return self.config.robot.radius + self.config.ball.radius + TOUCH_MARGIN
 
     def _place(self) -> None:
         ball, places = self.referee.placements(self.state)

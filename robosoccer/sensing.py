@@ -17,44 +17,22 @@ per-robot computation.
 
 from __future__ import annotations
 
-import dataclasses
-import inspect
 import math
 import operator
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import TypeVar
 
 import numpy as np
 
 from robosoccer.config import require
+from robosoccer.game import slot_constructor
 from robosoccer.sense import BallView, MateView, OpponentView, RefereeView, Sense
 
 TAU = 2.0 * math.pi
 """A full turn, rad."""
 
 _T = TypeVar("_T")
-
-
-def slot_constructor(cls: type[_T]) -> Callable[..., _T]:
-    """A faster ``cls(*values)`` for a frozen slots dataclass whose fields are all plain init
-    fields and that has no ``__post_init__``: it fills the slots through their descriptors
-    rather than the frozen ``__init__``'s ``object.__setattr__`` calls, at about half the cost.
-    The object is the same, field by field. Arguments are positional, in field order."""
-    names = [f.name for f in dataclasses.fields(cls)]  # type: ignore[arg-type]
-    require(
-        "__slots__" in cls.__dict__
-        and not hasattr(cls, "__post_init__")
-        and list(inspect.signature(cls).parameters) == names,
-        f"{cls.__name__} must be a slots dataclass taking just its fields, without __post_init__",
-    )
-    scope: dict[str, Any] = {"_new": object.__new__, "_cls": cls}
-    scope.update({f"_set_{name}": cls.__dict__[name].__set__ for name in names})
-    body = "".join(f"    _set_{name}(obj, {name})\n" for name in names)
-    exec(f"def make({', '.join(names)}):\n    obj = _new(_cls)\n{body}    return obj\n", scope)
-    make: Callable[..., _T] = scope["make"]
-    make.__doc__ = f"``{cls.__name__}(*values)``, faster (see `slot_constructor`)."
-    return make
 
 
 _sense = slot_constructor(Sense)
@@ -177,6 +155,20 @@ class _Roster:
         return _Roster(ids, mates, opponents, rivals)
 
 
+def _exact_mate_views(
+    roster: _Roster, poses: Sequence[Sequence[float]], has_ball: Sequence[bool], forwards: Sequence[bool]
+) -> list[MateView]:
+    """Each robot's `MateView` (team frame) without noise: `Perception._localise`'s views with
+    every draw 0, in fewer steps."""
+    pi = math.pi
+    return [
+        _mate_view(number, x + 0.0, y + 0.0, (angle + 0.0 + pi) % TAU - pi, holds)
+        if forward
+        else _mate_view(number, -(x + 0.0), -(y + 0.0), (angle + 0.0 + pi + pi) % TAU - pi, holds)
+        for (_, number), (x, y, angle), holds, forward in zip(roster.ids, poses, has_ball, forwards, strict=True)
+    ]
+
+
 class Perception:
     """Per-robot sensing with memory (last time and place the ball was seen).
 
@@ -199,6 +191,8 @@ class Perception:
             2 * (spec.opponent_sigma > 0),
         )
         """How many normal draws a robot, a seen ball and a seen opponent take."""
+        self.exact = self.everything_seen and self._draws_per == (0, 0, 0)
+        """Ideal sight without noise: `sense` takes its shortcut, `_sense_exact`."""
         self._roster: _Roster | None = None
 
     def reset(self) -> None:
@@ -245,6 +239,8 @@ class Perception:
         spec = self.spec
         roster = self._roster_for(ids)
         forwards = [attacks_positive_x[team] for team, _ in roster.ids]
+        if self.exact:
+            return self._sense_exact(t, roster, poses, has_ball, ball, forwards, attacks_positive_x, referee)
         if self.everything_seen:
             ball_seen = [True] * len(poses)
             opponents_seen: list[tuple[int, ...]] = []
@@ -287,6 +283,45 @@ class Perception:
         return senses
 
     # -- helpers of `sense` ---------------------------------------------------------------
+
+    def _sense_exact(  # noqa: PLR0917 - `sense`'s arguments and what it derived from them
+        self,
+        t: float,
+        roster: _Roster,
+        poses: Sequence[Sequence[float]],
+        has_ball: Sequence[bool],
+        ball: tuple[float, float],
+        forwards: Sequence[bool],
+        attacks_positive_x: dict[str, bool],
+        referee: dict[str, RefereeView],
+    ) -> list[Sense]:
+        """`sense` with ideal sight and no noise (`exact`): every robot sees the ball and every
+        opponent, and every draw is 0. The arithmetic is `sense`'s with the zero terms dropped
+        where that cannot change a bit: ``d · (1 + 0) = d``, and ``b + 0`` differs from ``b`` only
+        for b = −0, which the bearing's wrap (``(b + π) % 2π − π``) turns into the same number."""
+        mate_views = _exact_mate_views(roster, poses, has_ball, forwards)
+        in_full_view = self._in_full_view(roster, poses, attacks_positive_x)
+        bx, by = ball
+        last_ball, last_seen = self.last_ball, self.last_seen
+        ids, mates_of = roster.ids, roster.mates
+        senses = []
+        for i, ((x, y, angle), forward, me) in enumerate(zip(poses, forwards, mate_views, strict=True)):
+            ex, ey, ea = x + 0.0, y + 0.0, angle + 0.0  # the self-localisation, as `_localise` has it
+            dx, dy = bx - x, by - y
+            distance = math.hypot(dx, dy)
+            bearing = (math.atan2(dy, dx) - angle + math.pi) % TAU - math.pi
+            wx = ex + distance * math.cos(ea + bearing)
+            wy = ey + distance * math.sin(ea + bearing)
+            last_ball[i] = (wx, wy)
+            last_seen[i] = t
+            if forward:
+                ball_view = _ball_view(True, wx, wy, bearing, distance, 0.0)
+            else:
+                ball_view = _ball_view(True, -wx, -wy, bearing, distance, 0.0)
+            team, number = ids[i]
+            mates, opponents, box = mates_of[i](mate_views), in_full_view[team], referee[team]
+            senses.append(_sense(t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, box))
+        return senses
 
     def _roster_for(self, ids: Sequence[tuple[str, int]]) -> _Roster:
         """The `_Roster` of ``ids``, rebuilt only when the robots change."""

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import struct
 
 import numpy as np
 import pytest
 
+from robosoccer.game import GameState, RobotView, Snapshot, Team, slot_constructor
 from robosoccer.sense import BallView, RefereeView
 from robosoccer.sensing import (
     PERCEPTIONS,
@@ -14,7 +17,6 @@ from robosoccer.sensing import (
     PerceptionSpec,
     RobotTruth,
     angle_to_team_frame,
-    slot_constructor,
 )
 
 REF = RefereeView("play", 0, 0, 0.0, 1, None, None, False)
@@ -140,3 +142,54 @@ def test_slot_constructor_builds_the_same_object() -> None:
     assert make(True, 1.0, -2.0, 0.5, 3.0, 0.0) == BallView(True, 1.0, -2.0, 0.5, 3.0)
     with pytest.raises(ValueError, match="__post_init__"):
         slot_constructor(PerceptionSpec)
+
+
+def _bits(value: object) -> object:
+    """``value`` with every float as its bit pattern (so −0.0 ≠ 0.0 and NaN == NaN)."""
+    if isinstance(value, float):
+        return struct.pack("<d", value)
+    if isinstance(value, tuple | list):
+        return [_bits(v) for v in value]
+    if dataclasses.is_dataclass(value):
+        return (type(value).__name__, [_bits(getattr(value, f.name)) for f in dataclasses.fields(value)])
+    return value
+
+
+def test_ideal_shortcut_equals_the_general_computation_bit_for_bit() -> None:
+    rng = np.random.default_rng(11)
+    n = 6
+    ids = [("cyan" if k < 3 else "magenta", k % 3) for k in range(n)]
+    shortcut = Perception(PERCEPTIONS["ideal"], 0.255, np.random.default_rng(0), n)
+    general = Perception(PERCEPTIONS["ideal"], 0.255, np.random.default_rng(0), n)
+    general.exact = False  # the path every other spec takes
+    assert shortcut.exact
+    for t in range(40):
+        poses = [[float(v) for v in rng.uniform(-5, 5, 2)] + [float(rng.uniform(-4, 4))] for _ in range(n)]
+        if t % 4 == 0:  # signed zeros and the ball on a robot: where dropped "+ 0.0" terms could show
+            poses[0] = [-0.0, 0.0, -0.0]
+            poses[1] = [0.0, -0.0, math.pi]
+        has_ball = [bool(b) for b in rng.integers(0, 2, n)]
+        ball = (poses[0][0], poses[0][1]) if t % 4 == 0 else (float(rng.uniform(-6, 6)), float(rng.uniform(-4, 4)))
+        for forward in (FORWARD, {"cyan": False, "magenta": True}):
+            args = (float(t), ids, poses, has_ball, ball)
+            got = shortcut.sense(*args, attacks_positive_x=forward, referee=REFS)
+            expected = general.sense(*args, attacks_positive_x=forward, referee=REFS)
+            assert _bits(got) == _bits(expected)
+            assert _bits(shortcut.last_ball) == _bits(general.last_ball)
+            assert shortcut.last_seen == general.last_seen
+
+
+def test_slot_constructor_fills_defaults_and_can_skip_checks() -> None:
+    views = (RobotView(Team.CYAN, 1, 0.5, 0.0),)
+    snap = slot_constructor(Snapshot)(1.0, 2.0, 3.0, 0.1, 0.2, views, ())
+    assert type(snap) is Snapshot and snap == Snapshot(1.0, 2.0, 3.0, 0.1, 0.2, views, ())
+    assert snap._holders is None  # the non-init field gets its default
+    view = slot_constructor(RobotView)(Team.MAGENTA, 2, 1.0, -1.0, 0.3, 0.1, -0.1, True, False)
+    assert type(view) is RobotView and view == RobotView(Team.MAGENTA, 2, 1.0, -1.0, 0.3, 0.1, -0.1, True, False)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        view.x = 0.0  # type: ignore[misc]
+    with pytest.raises(ValueError, match="__post_init__"):
+        slot_constructor(GameState)
+    state = GameState(clock=3.0)
+    values = [getattr(state, f.name) for f in dataclasses.fields(GameState)]
+    assert slot_constructor(GameState, unchecked=True)(*values) == state

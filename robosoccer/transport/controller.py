@@ -12,15 +12,15 @@ strategy`` runs (in the simulator process, in its own process, or on another hos
    same payload again (the simulator re-publishes unanswered senses);
 5. stop when the simulator's token disappears (the match is over or the simulator died).
 
-Received senses go into a queue from zenoh's callback thread and the controller's own thread
-works on the newest one only, so a controller that fell behind (a slow or hung strategy)
-catches up at once instead of answering stale senses one by one.
+Received senses go into a ring channel of one sample that zenoh's receiving thread fills and the
+controller's own thread takes from (`serve`): only the newest sense is kept, so a controller that
+fell behind (a slow or hung strategy) catches up at once instead of answering stale senses one
+by one, and a sense reaches the strategy in one thread hop (no Python callback thread, no queue).
 """
 
 from __future__ import annotations
 
 import contextlib
-import queue
 import threading
 import time
 from typing import Any, cast
@@ -46,8 +46,8 @@ from robosoccer.transport.spawn import die_with_parent
 
 HANDSHAKE_RETRY_S = 0.05
 """Pause between info queries that found no simulator yet, s."""
-QUEUE_LIMIT = 8
-"""Senses kept waiting for a busy strategy; older ones are dropped (only the newest matters)."""
+WAKE_UP = b""
+"""Put on the robot's own sense key, to this session only, by `stop`: wakes `serve`'s `recv`."""
 
 
 def strategy_rng(info: InfoMessage) -> np.random.Generator:
@@ -112,8 +112,10 @@ class RemoteController:
         self.rejected = 0
         """Sense payloads that did not decode or were not addressed to this robot."""
         self._last_payload = b""
-        self._queue: queue.SimpleQueue[bytes | None] = queue.SimpleQueue()
-        self._stopping = False
+        self._sense_key = keys.sense_key(self.match_id, team, number)
+        self._stopping = threading.Event()
+        self._entities_lock = threading.Lock()
+        """Held by `stop`'s wake-up put and by `close`: the session must not close during the put."""
         self._publisher: Any = None
         self._subscriber: Any = None
         self._token: Any = None
@@ -152,44 +154,35 @@ class RemoteController:
             congestion_control=zenoh.CongestionControl.BLOCK,
             priority=zenoh.Priority.REAL_TIME,
         )
-        self._subscriber = session.declare_subscriber(
-            keys.sense_key(self.match_id, self.team, self.number), self._on_sense
-        )
+        # Only the newest sense matters: a ring of one drops an older sense the strategy has
+        # not taken yet, in zenoh's receiving thread, without waking anyone.
+        self._subscriber = session.declare_subscriber(self._sense_key, zenoh.handlers.RingChannel(1))
         self._token = session.liveliness().declare_token(keys.alive_key(self.match_id, self.team, self.number))
-
-    def _on_sense(self, sample: zenoh.Sample) -> None:
-        waiting = self._queue
-        while waiting.qsize() >= QUEUE_LIMIT:  # a hung strategy must not pile up senses forever
-            try:
-                waiting.get_nowait()
-            except queue.Empty:
-                break
-        waiting.put(sample.payload.to_bytes())
 
     def stop(self) -> None:
         """Make `serve` return (from any thread)."""
-        self._stopping = True
-        self._queue.put(None)
+        self._stopping.set()
+        with self._entities_lock:
+            if self._subscriber is not None:  # wake `recv` with a sample only this session sees
+                with contextlib.suppress(zenoh.ZError):
+                    self.session.put(self._sense_key, WAKE_UP, allowed_destination=zenoh.Locality.SESSION_LOCAL)
 
     # -- serving --------------------------------------------------------------------------
 
     def serve(self) -> None:
         """Answer senses until `stop` (blocks)."""
-        get = self._queue.get
-        get_nowait = self._queue.get_nowait
-        while not self._stopping:
-            data = get()
-            while data is not None:  # only the newest sense matters
-                try:
-                    data = get_nowait()
-                except queue.Empty:
-                    break
-            if data is not None and not self._stopping:
-                try:
-                    self.handle(data)
-                except zenoh.ZError:
-                    if not self._stopping:  # closed under us at the end of the match: nothing to say
-                        raise
+        assert self._subscriber is not None, "start() first"
+        recv = self._subscriber.recv
+        handle = self.handle
+        while not self._stopping.is_set():
+            sample = recv()  # releases the GIL while it waits
+            if self._stopping.is_set():  # `stop` (another thread) woke it
+                return
+            try:
+                handle(sample.payload.to_bytes())
+            except zenoh.ZError:
+                if not self._stopping.is_set():  # closed under us at the end of the match: nothing to say
+                    raise
 
     def handle(self, data: bytes) -> None:
         """Decide on one sense payload and publish the command."""
@@ -234,11 +227,12 @@ class RemoteController:
 
     def close(self) -> None:
         """Withdraw the liveliness token and the declarations (the session stays open)."""
-        for entity in (self._token, self._subscriber, self._publisher):
-            if entity is not None:
-                with contextlib.suppress(zenoh.ZError):
-                    entity.undeclare()
-        self._token = self._subscriber = self._publisher = None
+        with self._entities_lock:
+            for entity in (self._token, self._subscriber, self._publisher):
+                if entity is not None:
+                    with contextlib.suppress(zenoh.ZError, RuntimeError):  # RuntimeError: still in recv elsewhere
+                        entity.undeclare()
+            self._token = self._subscriber = self._publisher = None
 
 
 class ControllerThreads:

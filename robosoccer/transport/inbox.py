@@ -76,6 +76,11 @@ class CommandInbox:
             self._pending = set()
             return left
 
+    def missing(self, robots: set[int]) -> set[int]:
+        """Those of ``robots`` that are alive and have no command for this decision yet."""
+        fresh, alive = self._fresh, self._alive
+        return {i for i in robots if fresh[i] is None and alive[i]}
+
     def take(self) -> list[CommandMessage | None]:
         """The accepted command of each robot for this decision (None where none came)."""
         with self._cond:

@@ -4,12 +4,14 @@ A default `zenoh.Config()` turns multicast scouting on and listens on every inte
 session here instead states its mode, listens and connects only on the endpoints it is given
 (loopback by default), has multicast and gossip scouting off, and retries a connection every
 50 ms at first, so a controller that starts before its simulator links up in tens of ms.
+Every process that opens one here runs zenoh with a single receiving thread (`RUNTIME`).
 Never fork after `zenoh.open`: start other processes with `subprocess` (see `spawn`).
 """
 
 from __future__ import annotations
 
 import json
+import os
 import socket
 from collections.abc import Sequence
 
@@ -20,6 +22,10 @@ from robosoccer.transport.config import check_endpoint
 MODES = ("peer", "client", "router")
 CONNECT_RETRY = {"period_init_ms": 50, "period_max_ms": 1000, "period_increase_factor": 2}
 """Short first retry (NOTES: a peer that starts before its listener links up in tens of ms)."""
+RUNTIME = "(rx: (worker_threads: 1))"
+"""zenoh's runtime (``ZENOH_RUNTIME``): one receiving thread instead of two. With two, each
+message also woke the second worker: measured on 2 cores, a 5v5 spawn match made about 25 % fewer
+context switches and used less CPU (about 0.1 ms per decision in the controllers alone)."""
 
 
 def free_loopback_endpoint() -> str:
@@ -44,6 +50,14 @@ def session_config(mode: str = "peer", listen: Sequence[str] = (), connect: Sequ
     return config
 
 
+def use_lean_runtime() -> None:
+    """Give zenoh's runtime `RUNTIME` unless the environment already says otherwise (zenoh reads
+    ``ZENOH_RUNTIME`` when its runtime starts, at the first session of the process; spawned
+    controllers inherit it)."""
+    os.environ.setdefault("ZENOH_RUNTIME", RUNTIME)
+
+
 def open_session(mode: str = "peer", listen: Sequence[str] = (), connect: Sequence[str] = ()) -> zenoh.Session:
-    """Open a session with `session_config`."""
+    """Open a session with `session_config` (on the lean runtime, see `use_lean_runtime`)."""
+    use_lean_runtime()
     return zenoh.open(session_config(mode, listen, connect))

@@ -192,9 +192,11 @@ class ZenohLink:
         self._published_at = time.monotonic()
 
     def collect(self) -> list[Command]:
+        assert self.node is not None
         tick = self.inbox.tick
         if self.pacer is not None:
             self.pacer.wait_for(tick + 1)
+            self.node.drain()
         else:
             self._wait_lockstep(tick)
         fresh = self.inbox.take()
@@ -229,7 +231,7 @@ class ZenohLink:
             left = deadline - time.monotonic()
             if left <= 0:
                 return
-            waiting = self.inbox.wait(waiting, min(self.config.resend, left))
+            waiting = self.node.wait(waiting, min(self.config.resend, left))
             if waiting and time.monotonic() < deadline:
                 for i in waiting:
                     self.node.publish_sense(i, self._payloads[i])

@@ -33,6 +33,11 @@ from robosoccer.units import GRAVITY, RAD_S_TO_RPM
 
 Array = NDArray[np.float64]
 
+KICK_CLOSING_SPEED = 30.0
+"""Fastest a ball and a kicker's seat close on each other, m/s (kicks reach ~8 m/s, robots
+~3.2 m/s): farther apart than this covers in a decision period, a kick cannot fire in it."""
+
+
 @dataclass(frozen=True, slots=True)
 class RobotPlacement:
     """Where a robot starts: world metres and radians CCW."""
@@ -319,19 +324,35 @@ class Simulation:
         """One decision period (`RatesSpec.controls_per_decision` control periods); the same
         random stream as that many `step_control` calls, drawn at once.
 
-        Without a kick commanded the whole period runs in one compiled call
-        (`robosoccer.physics.kernel.decision`); with one, period by period from Python, as
-        kicks fire between control periods. Both give the same numbers bit for bit."""
+        Unless a commanded kick could fire in it (`_may_kick`), the whole period runs in one
+        compiled call (`robosoccer.physics.kernel.decision`); otherwise period by period from
+        Python, as kicks fire between control periods. Both give the same numbers bit for bit."""
         if self._noise.shape[1]:
             self.rng.standard_normal(out=self._noise)
         if self.world.bulk() is not self._bulk:
             self._bind()
-        if self.native and not self._kicking:
+        if self.native and not self._may_kick():
             kernel.decision(*self._decision_args)
             self.steps += self.rates.controls_per_decision * self._substeps
             return
         for period in range(self.rates.controls_per_decision):
             self._period(period)
+
+    def _may_kick(self) -> bool:
+        """Whether a commanded kick could fire in the coming decision period: its kicker
+        recharges in time and its seat is within reach of the ball plus what the two could close
+        in one period at `KICK_CLOSING_SPEED` (exact for the recharge, a bound for the gap)."""
+        if not self._kicking:
+            return False
+        period = self.rates.controls_per_decision * self._control_dt
+        gap = self.spec.kicker.reach + KICK_CLOSING_SPEED * period
+        for i in np.flatnonzero(self._kicks > 0):
+            if self.kicker.recharge[i] > period + 1e-12:
+                continue
+            seat = handler.seat_world(self.pose[i], self.spec, self.ball_spec)
+            if float(np.hypot(*(self.ball_position[self.ball_of[i]] - seat))) <= gap:
+                return True
+        return False
 
     def _period(self, period: int) -> None:
         """Control period ``period`` of the decision (its row of the drawn noise)."""

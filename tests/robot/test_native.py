@@ -67,3 +67,26 @@ def test_a_decision_step_equals_its_control_steps() -> None:
         for _ in range(parts.rates.controls_per_decision):
             parts.step_control()
     np.testing.assert_array_equal(whole.state_vector(), parts.state_vector())
+
+
+def test_decisions_with_kicks_that_fire_equal_the_python_loop() -> None:
+    """A robot holding the ball kicks every few decisions; far robots command kicks that cannot
+    fire (the compiled path) — both simulations agree bit for bit and the kicks do fire."""
+    sims = [simulation(native, noise=True) for native in (True, False)]
+    fired = [0, 0]
+    for decision in range(150):
+        kick = 1.0 if decision % 25 == 10 else 0.0
+        commands = [Command(0, handler=True, kick=kick)] + [Command(1, 90.0, 60.0, False, 1.0)] * 5
+        for k, sim in enumerate(sims):
+            if decision == 0:
+                sim.place_robot(0, 0.0, 0.1, 0.0)
+            if decision % 25 == 0:  # the ball back into robot 0's seat
+                x, y, angle = sim.pose[0]
+                seat = sim.spec.seat_x(sim.ball_spec.radius)
+                sim.place_ball(0, float(x + seat * np.cos(angle)), float(y + seat * np.sin(angle)))
+            before = sim.kicker.recharge[0]
+            sim.set_commands(commands)
+            sim.step_decision()
+            fired[k] += int(sim.kicker.recharge[0] > before)
+        np.testing.assert_array_equal(sims[0].state_vector(), sims[1].state_vector())
+    assert fired[0] == fired[1] >= 3

@@ -170,23 +170,28 @@ def peak_rss_mb(name: str, seconds: float) -> float:
 
 
 def env_steps_per_s(steps: int) -> float:
-    """PettingZoo parallel env steps per second, 3v3, uniformly random actions."""
+    """PettingZoo parallel env steps per second, 3v3, uniformly random actions (drawn before
+    the clock starts: gymnasium's sampler costs about as much as a step, and a trained policy
+    does not use it), after 50 warm-up steps."""
     from robosoccer.env import parallel_env
 
     env = parallel_env(match="3v3")
     try:
         env.reset(seed=0)
-        for agent in env.agents:
+        agents = list(env.agents)
+        for agent in agents:
             env.action_space(agent).seed(0)
+        warmup = 50
+        plan = [{agent: env.action_space(agent).sample() for agent in agents} for _ in range(steps + warmup)]
 
-        def run() -> None:
-            for _ in range(steps):
-                actions = {agent: env.action_space(agent).sample() for agent in env.agents}
+        def play(actions_list: list[dict[str, Any]]) -> None:
+            for actions in actions_list:
                 _, _, terminations, truncations, _ = env.step(actions)
                 if not env.agents or any(terminations.values()) or any(truncations.values()):
                     env.reset(seed=1)
 
-        return steps / _time(run)
+        play(plan[:warmup])  # first calls compile and fill caches
+        return steps / _time(lambda: play(plan[warmup:]))
     finally:
         env.close()
 
@@ -246,7 +251,8 @@ def bench(quick: bool = False, progress: Callable[[str], None] | None = None) ->
     note("PettingZoo env steps per second (3v3, random actions)")
     try:
         figures["env_steps_per_s"] = _figure(
-            "env_steps_per_s", "steps/s", [env_steps_per_s(300 if quick else 1000) for _ in range(reps)]
+            "env_steps_per_s", "steps/s", [env_steps_per_s(300 if quick else 1000) for _ in range(reps)],
+            "random actions drawn beforehand",
         )
     except ImportError as exc:
         figures["env_steps_per_s"] = Figure(

@@ -69,6 +69,19 @@ def test_seeded_and_failing_strategies_give_the_local_record_too(tmp_path: Path)
         assert result.counters["strategy_errors"] == local.counters["strategy_errors"] > 0
 
 
+@pytest.mark.usefixtures("no_process_left")
+def test_the_overlapped_lockstep_gives_the_local_record_too(tmp_path: Path) -> None:
+    """With --latency 1 the controllers think while the physics steps; still the same bytes."""
+    local = play(tmp_path, "local1", LinkConfig(latency=1), match="3v3", duration=4.0)
+    naive = play(tmp_path, "local0", None, match="3v3", duration=4.0)
+    assert local.record_sha256 != naive.record_sha256  # the latency changes the match
+    for name, link in (("zenoh", ZENOH), ("spawn", SPAWN)):
+        overlapped = LinkConfig(transport="zenoh", spawn=link.spawn, latency=1)
+        result = play(tmp_path, name, overlapped, match="3v3", duration=4.0)
+        assert result.record_sha256 == local.record_sha256, name
+        assert result.counters["link"]["deadline_misses"] == 0
+
+
 def applied(record: Path, robot: int) -> list[list[float]]:
     """The command applied to robot ``robot`` at each decision, from the record."""
     ticks = [e for e in read_record(record).entries if e["k"] == "tick"]

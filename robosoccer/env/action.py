@@ -71,15 +71,29 @@ def _number(value: Any, key: str) -> float:
         if value.size != 1:
             raise ValueError(f"action '{key}' must be one number, got shape {value.shape}")
         value = value.item()
+    if type(value) is float:  # the common case (a plain number, a float array's item): as is
+        return value
     try:
         return float(value)
     except (TypeError, ValueError):
         raise ValueError(f"action '{key}' must be a number, got {value!r}") from None
 
 
-def _settle(command: Command) -> Command:
-    """The shared `STOP` for a plain state 0 (the referee counts only non-STOP commands as held)."""
-    return STOP if command == STOP else command
+def _is_stop(state: int, heading: float, speed: float, handler: bool, kick: float) -> bool:
+    """Whether a command of these (in-range) fields would equal `STOP`: then the shared `STOP`
+    is sent (the referee counts only non-STOP commands as held), and nothing is built."""
+    return state == 0 and heading == 0.0 and speed == 0.0 and not handler and kick == 0.0
+
+
+def _limit(value: float, low: float, high: float) -> float:
+    """`Command.clipped`'s rule for one number: into [low, high], non-finite → 0 (or ``low``
+    if 0 is outside the range)."""
+    if not math.isfinite(value):
+        return 0.0 if low <= 0.0 <= high else low
+    return min(high, max(low, value))
+
+
+_DICT_KEY_SET = frozenset(DICT_KEYS)
 
 
 class DictActions:
@@ -99,26 +113,40 @@ class DictActions:
         )
 
     def decode(self, action: Mapping[str, Any]) -> tuple[Command, bool]:
+        """`Command.clipped` of the action's numbers, its rules applied here in one pass (the
+        result is the same command; `tests/env/test_env_actions.py` compares the two)."""
         if not isinstance(action, Mapping):
             raise ValueError(f"a dict action must be a mapping with keys {DICT_KEYS}, got {type(action).__name__}")
-        for key in action:
-            if key not in DICT_KEYS:
-                raise ValueError(f"unknown action key {key!r} (known: {', '.join(DICT_KEYS)})")
-        state = _number(action.get("state", 0), "state")
-        heading = _number(action.get("heading_deg", 0.0), "heading_deg")
-        speed = _number(action.get("speed_rpm", 0.0), "speed_rpm")
-        handler = _number(action.get("handler", 0), "handler")
-        kick = _number(action.get("kick", 0.0), "kick")
-        # clipped() takes any number for the state (it clips and truncates it); its hint says int
-        command = Command.clipped(state, heading, speed, handler != 0.0, kick)  # type: ignore[arg-type]
+        if not _DICT_KEY_SET.issuperset(action):
+            for key in action:
+                if key not in DICT_KEYS:
+                    raise ValueError(f"unknown action key {key!r} (known: {', '.join(DICT_KEYS)})")
+        get = action.get
+        raw_state = _number(get("state", 0), "state")
+        raw_heading = _number(get("heading_deg", 0.0), "heading_deg")
+        raw_speed = _number(get("speed_rpm", 0.0), "speed_rpm")
+        raw_handler = _number(get("handler", 0), "handler")
+        raw_kick = _number(get("kick", 0.0), "kick")
+        # Command.clipped: the state clipped to 0..4 and truncated (non-finite → 0), the other
+        # numbers into their ranges (the heading's depends on the state), non-finite → 0.
+        state = int(min(4.0, max(0.0, raw_state))) if math.isfinite(raw_state) else 0
+        low, high = STATE_HEADING_LIMITS_DEG[state]
+        # strictly inside a range, the rule returns the number itself (at a bound or outside, or
+        # for −0.0 at a bound of 0.0, `_limit` decides)
+        heading = raw_heading if low < raw_heading < high else _limit(raw_heading, low, high)
+        speed = raw_speed if 0.0 < raw_speed < MAX_SPEED_RPM else _limit(raw_speed, 0.0, MAX_SPEED_RPM)
+        handler = raw_handler != 0.0
+        kick = raw_kick if 0.0 < raw_kick < 1.0 else _limit(raw_kick, 0.0, 1.0)
         clipped = (
-            command.state != state
-            or command.heading_deg != heading
-            or command.speed_rpm != speed
-            or handler not in (0.0, 1.0)
-            or command.kick != kick
+            state != raw_state
+            or heading != raw_heading
+            or speed != raw_speed
+            or raw_handler not in (0.0, 1.0)
+            or kick != raw_kick
         )
-        return _settle(command), clipped
+        if _is_stop(state, heading, speed, handler, kick):
+            return STOP, clipped
+        return Command(state, heading, speed, handler, kick), clipped
 
 
 class BoxActions:
@@ -130,25 +158,48 @@ class BoxActions:
         return spaces.Box(-1.0, 1.0, (5,), np.float32)
 
     def decode(self, action: Any) -> tuple[Command, bool]:
-        values = np.asarray(action, dtype=np.float64).reshape(-1).tolist()
-        if len(values) != 5:
-            raise ValueError(f"a box action has 5 numbers (state, heading, speed, handler, kick), got {len(values)}")
-        clipped = False
-        for i, value in enumerate(values):
-            if not math.isfinite(value):
-                values[i] = 0.0
-                clipped = True
-            elif not -1.0 <= value <= 1.0:
-                values[i] = 1.0 if value > 0 else -1.0
-                clipped = True
+        if type(action) is np.ndarray and action.shape == (5,) and action.dtype in _EXACT_DTYPES:
+            values = action.tolist()  # already float: the same numbers as the float64 route below
+        else:
+            values = np.asarray(action, dtype=np.float64).reshape(-1).tolist()
+            if len(values) != 5:
+                raise ValueError(
+                    f"a box action has 5 numbers (state, heading, speed, handler, kick), got {len(values)}"
+                )
         a_state, a_heading, a_speed, a_handler, a_kick = values
+        # NaN fails every comparison, so only five finite in-range numbers skip the clipping loop.
+        inside = (
+            -1.0 <= a_state <= 1.0
+            and -1.0 <= a_heading <= 1.0
+            and -1.0 <= a_speed <= 1.0
+            and -1.0 <= a_handler <= 1.0
+            and -1.0 <= a_kick <= 1.0
+        )
+        clipped = False
+        if not inside:
+            for i, value in enumerate(values):
+                if not math.isfinite(value):
+                    values[i] = 0.0
+                    clipped = True
+                elif not -1.0 <= value <= 1.0:
+                    values[i] = 1.0 if value > 0 else -1.0
+                    clipped = True
+            a_state, a_heading, a_speed, a_handler, a_kick = values
         state = min(4, int((a_state + 1.0) * 2.5))
         heading = a_heading * BOX_HEADING_SCALE_DEG[state]
         if state == 1:
             heading %= 360.0
+        speed = (a_speed + 1.0) * 0.5 * MAX_SPEED_RPM
+        handler = a_handler > 0.0
+        kick = max(0.0, a_kick)
+        if _is_stop(state, heading, speed, handler, kick):
+            return STOP, clipped
         # Every point of [−1, 1]⁵ maps into range, so the validating constructor never raises.
-        command = Command(state, heading, (a_speed + 1.0) * 0.5 * MAX_SPEED_RPM, a_handler > 0.0, max(0.0, a_kick))
-        return _settle(command), clipped
+        return Command(state, heading, speed, handler, kick), clipped
+
+
+_EXACT_DTYPES = (np.dtype(np.float32), np.dtype(np.float64))
+"""Box-action dtypes whose ``tolist()`` gives exactly the numbers of a float64 conversion."""
 
 
 ACTION_FORMATS: dict[str, type[DictActions] | type[BoxActions]] = {"dict": DictActions, "box": BoxActions}

@@ -24,15 +24,17 @@ them); `index(name)` finds one, e.g. ``layout.index("ball.x")``.
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from math import cos, sin
+from operator import attrgetter
 
 import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
 from robosoccer.game import PlayMode
-from robosoccer.sense import Sense
+from robosoccer.sense import RefereeView, Sense
 
 POSITION_BOUND = 2.0
 """Bound of every scaled position, in half pitch lengths (the walls and goals lie inside)."""
@@ -173,35 +175,87 @@ class ObservationLayout(FieldTable):
             flag("referee.second_half", "the second half is being played"),
         ]
         self._define(fields)
+        self._number_hot = tuple(_one_hot(team_size, n) for n in range(team_size))
+        self._no_number = _one_hot(team_size, -1)
+        self._mode_hot = {mode.value: _one_hot(len(MODES), i) for i, mode in enumerate(MODES)}
+        self._zeros = (0.0,) * (5 * team_size)
+        """Padding for empty mate and opponent slots (5 and 3 fields each)."""
+        self._referee_cache: tuple[RefereeView | None, tuple[float, ...]] = (None, ())
+        """The last `RefereeView` encoded and its block (one tuple, so the two always match; the
+        view is held, so ``is`` identifies it)."""
 
     def encode(self, sense: Sense) -> list[float]:
         """The fields of ``sense`` in layout order (not yet clipped)."""
+        values: list[float] = []
+        self._extend(values, sense)
+        return values
+
+    def rows(self, senses: Sequence[Sense]) -> NDArray[np.float32]:
+        """A new (len(senses) × size) float32 array: row k is ``senses[k]`` encoded, clipped
+        into the fields' bounds (the Python floats are rounded to float32, then clipped)."""
+        values: list[float] = []
+        for sense in senses:
+            self._extend(values, sense)
+        out = np.array(values, dtype=np.float32).reshape(len(senses), self.size)
+        np.clip(out, self.low, self.high, out=out)
+        return out
+
+    def fill(self, out: NDArray[np.float32], senses: list[Sense]) -> None:
+        """Encode ``senses`` into the rows of ``out`` (len(senses) × size) in place, clipped."""
+        out[...] = self.rows(senses)
+
+    def _extend(self, values: list[float], sense: Sense) -> None:
+        """Append the fields of ``sense`` to ``values``, in layout order (not yet clipped).
+
+        Plain float arithmetic on the `Sense`'s numbers (m, rad, s → the scaled units of the
+        module docstring); the constant parts (number one-hot, padding) are prebuilt tuples.
+        """
         s = self.scale
-        n = self.team_size
-        values = [sense.x * s, sense.y * s, math.cos(sense.heading), math.sin(sense.heading), float(sense.has_ball)]
-        number = [0.0] * n
-        if 0 <= sense.number < n:
-            number[sense.number] = 1.0
-        values += number
+        heading = sense.heading
+        values += (sense.x * s, sense.y * s, cos(heading), sin(heading), float(sense.has_ball))
+        number = sense.number
+        values += self._number_hot[number] if 0 <= number < self.team_size else self._no_number
         ball = sense.ball
-        age = 0.0 if ball.visible else min(ball.age, AGE_CAP) / AGE_CAP
-        values += [float(ball.visible), ball.x * s, ball.y * s, math.cos(ball.bearing), math.sin(ball.bearing),
-                   ball.distance * s, age]
-        mates = sorted(sense.mates, key=lambda m: m.number)[: n - 1]
-        for mate in mates:
-            values += [mate.x * s, mate.y * s, math.cos(mate.heading), math.sin(mate.heading), float(mate.has_ball)]
-        values += [0.0] * (5 * (n - 1 - len(mates)))
-        x0, y0 = sense.x, sense.y
-        seen = sorted(sense.opponents, key=lambda o: (o.x - x0) ** 2 + (o.y - y0) ** 2)[:n]
-        for opponent in seen:
-            values += [1.0, opponent.x * s, opponent.y * s]
-        values += [0.0] * (3 * (n - len(seen)))
-        ref = sense.referee
-        mode = [0.0] * len(MODES)
-        mode[MODE_INDEX[ref.mode]] = 1.0
-        values += mode
+        bearing = ball.bearing
+        values += (
+            float(ball.visible),
+            ball.x * s,
+            ball.y * s,
+            cos(bearing),
+            sin(bearing),
+            ball.distance * s,
+            0.0 if ball.visible else min(ball.age, AGE_CAP) / AGE_CAP,
+        )
+        n_mates = self.team_size - 1
+        mates = sense.mates
+        if len(mates) > 1:
+            mates = tuple(sorted(mates, key=_BY_NUMBER))
+        for mate in mates[:n_mates]:
+            heading = mate.heading
+            values += (mate.x * s, mate.y * s, cos(heading), sin(heading), float(mate.has_ball))
+        if len(mates) < n_mates:
+            values += self._zeros[: 5 * (n_mates - len(mates))]
+        opponents = sense.opponents
+        if len(opponents) > 1:
+            x0, y0 = sense.x, sense.y
+            opponents = tuple(sorted(opponents, key=lambda o: (o.x - x0) ** 2 + (o.y - y0) ** 2))
+        for opponent in opponents[: self.team_size]:
+            values += (1.0, opponent.x * s, opponent.y * s)
+        if len(opponents) < self.team_size:
+            values += self._zeros[: 3 * (self.team_size - len(opponents))]
+        referee = sense.referee
+        seen, block = self._referee_cache
+        if referee is not seen:  # teammates share their team's RefereeView: encode it once
+            block = self._encode_referee(referee)
+            self._referee_cache = (referee, block)
+        values += block
+
+    def _encode_referee(self, ref: RefereeView) -> tuple[float, ...]:
+        """The referee block: mode one-hot, restart flags, spot (team frame, scaled), stopped,
+        score difference ÷ SCORE_CAP, clock ÷ half_duration, second half (not yet clipped)."""
+        s = self.scale
         spot = ref.restart_spot
-        values += [
+        return self._mode_hot[ref.mode] + (
             float(ref.restart == "own"),
             float(ref.restart == "opponent"),
             float(spot is not None),
@@ -211,11 +265,12 @@ class ObservationLayout(FieldTable):
             (ref.own_score - ref.opponent_score) / SCORE_CAP,
             ref.clock / self.half_duration,
             float(ref.half == 2),
-        ]
-        return values
+        )
 
-    def fill(self, out: NDArray[np.float32], senses: list[Sense]) -> None:
-        """Encode ``senses`` into the rows of ``out`` (len(senses) × size) in place, clipped."""
-        for row, sense in enumerate(senses):
-            out[row] = self.encode(sense)
-        np.clip(out, self.low, self.high, out=out)
+
+_BY_NUMBER = attrgetter("number")
+"""Sort key of `MateView`s: ascending robot number."""
+
+
+def _one_hot(size: int, index: int) -> tuple[float, ...]:
+    return tuple(1.0 if i == index else 0.0 for i in range(size))

@@ -150,9 +150,12 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         self._rows = [i for i, r in enumerate(robots) if r.team in teams]
         """Robot index of each agent, in agent order."""
         self.possible_agents: list[str] = [robots[i].key() for i in self._rows]
+        self._agent_rows = list(zip(self.possible_agents, self._rows, strict=True))
+        """(agent, robot index) pairs, in agent order."""
         self.agents: list[str] = []
         self._agent_team = {robots[i].key(): robots[i].team for i in self._rows}
-        self._team_masks = {t: np.array([r.team is t for r in robots]) for t in Team}
+        self._robot_teams = [r.team for r in robots]
+        """Team of each robot, in robot order."""
         self._teams = teams
 
         other = [t for t in Team if t not in teams]
@@ -174,7 +177,6 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         self.state_space = self.state_layout.space()
 
         self._seeds: np.random.Generator | None = None
-        self._buffer = np.zeros((len(self._rows), self.observation_layout.size), dtype=np.float32)
         self._senses: list[Sense] = []
         self._logged = 0
         self._cycles = 0
@@ -230,15 +232,15 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         match = self.match
         commands: list[Command | None] = [None] * len(match.robots)
         clipped_now: dict[str, bool] = {}
-        for agent, i in zip(self.possible_agents, self._rows, strict=True):
+        decode, clipped_count = self._format.decode, self._clipped
+        for agent, i in self._agent_rows:
             action = actions.get(agent)
             if action is None:
                 clipped_now[agent] = False
                 continue
-            command, clipped = self._format.decode(action)
-            commands[i] = command
+            commands[i], clipped = decode(action)
             clipped_now[agent] = clipped
-            self._clipped[agent] += clipped
+            clipped_count[agent] += clipped
         if self._opponents:
             for i, chosen in self._chosen.items():
                 chosen.command = commands[i] or STOP
@@ -250,15 +252,18 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         self._cycles += 1
 
         ball_x = float(match.sim.ball_position[0, 0])
-        ir = match.sim.ir
-        holders = frozenset(t for t, mask in self._team_masks.items() if ir[mask].any())
+        holding = match.sim.ir.tolist()  # per robot: its IR sensors see the ball
+        holders = frozenset(team for team, holds in zip(self._robot_teams, holding, strict=True) if holds)
         facts = StepFacts(events, match.state, ball_x - self._ball_x, holders, self._dt)
         self._ball_x = ball_x
         terms = {}
+        team_reward = {}
         for team in self._teams:
             values = team_terms(self.reward_spec, facts, team, self._half_length)
             terms[team] = dict(zip(TERMS, values, strict=True))
-        rewards = {a: float(sum(terms[self._agent_team[a]].values())) for a in self.agents}
+            team_reward[team] = float(sum(values))  # the sum of the terms, in TERMS order
+        agent_team = self._agent_team
+        rewards = {a: team_reward[agent_team[a]] for a in self.agents}
 
         terminated = match.done
         truncated = not terminated and self.max_cycles is not None and self._cycles >= self.max_cycles
@@ -336,9 +341,8 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
 
     def _observations(self) -> dict[str, NDArray[np.float32]]:
         senses = self._senses
-        self.observation_layout.fill(self._buffer, [senses[i] for i in self._rows])
-        rows = self._buffer.copy()  # one fresh array per step: users may keep observations
-        return {agent: rows[k] for k, agent in enumerate(self.possible_agents)}
+        rows = self.observation_layout.rows([senses[i] for i in self._rows])  # a new array every step
+        return dict(zip(self.possible_agents, rows, strict=True))
 
     def _infos(
         self, events: list[Event], clipped_now: dict[str, bool], terms: dict[Team, dict[str, float]]

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 from robosoccer.command import MAX_SPEED_RPM, STATE_HEADING_LIMITS_DEG, STOP, Command
 from robosoccer.env import parallel_env
-from robosoccer.env.action import BoxActions, DictActions
+from robosoccer.env.action import DICT_KEYS, BoxActions, DictActions
 
 DICT = DictActions()
 BOX = BoxActions()
@@ -163,3 +163,25 @@ def test_unknown_agent_names_in_actions_raise() -> None:
     e.reset(seed=0)
     with pytest.raises(KeyError, match="cyan_9"):
         e.step({"cyan_9": {"state": 0}})
+
+
+def _reference_dict_decode(action: dict[str, float]) -> tuple[Command, bool]:
+    """The dict format's documented rule, through `Command.clipped` itself."""
+    state, heading, speed, handler, kick = (float(action.get(k, 0.0)) for k in DICT_KEYS)
+    command = Command.clipped(state, heading, speed, handler != 0.0, kick)  # type: ignore[arg-type]
+    clipped = (command.state != state or command.heading_deg != heading or command.speed_rpm != speed
+               or handler not in (0.0, 1.0) or command.kick != kick)
+    return (STOP if command == STOP else command), clipped
+
+
+edge_numbers = st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5, 2.5, 4.0, 4.5, 90.0, -90.0, 180.0, -180.0, 360.0, -360.0,
+                                350.0, 400.0, math.nan, math.inf, -math.inf])
+
+
+@given(st.dictionaries(st.sampled_from(DICT_KEYS), st.one_of(edge_numbers, st.floats(-500, 500))))
+def test_dict_decoding_is_command_clipped_exactly(action: dict[str, float]) -> None:
+    command, clipped = DICT.decode(action)
+    expected, expected_clipped = _reference_dict_decode(action)
+    assert clipped == expected_clipped
+    assert repr(command) == repr(expected)  # repr tells −0.0 from 0.0 and 1 from 1.0
+    assert (command is STOP) == (expected is STOP)

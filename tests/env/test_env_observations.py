@@ -14,6 +14,7 @@ from robosoccer.env import parallel_env
 from robosoccer.env.observation import AGE_CAP, MODES, ObservationLayout
 from robosoccer.match import Match
 from robosoccer.match_config import load_match
+from robosoccer.sense import Sense
 
 
 @pytest.mark.parametrize("players", [1, 2, 3, 5, 11])
@@ -178,3 +179,45 @@ def test_state_is_the_world_frame_ground_truth() -> None:
         assert state[layout.index(f"{name}.cos_angle")] == pytest.approx(math.cos(sim.pose[i, 2]), abs=1e-6)
     assert state[layout.index(f"referee.mode.{e.match.state.mode.value}")] == 1.0
     assert state[layout.index("cyan_0.x")] < 0  # cyan's keeper guards −x in the first half
+
+
+def _reference_encoding(layout: ObservationLayout, sense: Sense) -> list[float]:
+    """The observation written field by field, straight from docs/env.md (not yet clipped)."""
+    s, n = layout.scale, layout.team_size
+    values = [sense.x * s, sense.y * s, math.cos(sense.heading), math.sin(sense.heading), float(sense.has_ball)]
+    values += [1.0 if k == sense.number else 0.0 for k in range(n)]
+    ball = sense.ball
+    age = 0.0 if ball.visible else min(ball.age, AGE_CAP) / AGE_CAP
+    values += [float(ball.visible), ball.x * s, ball.y * s, math.cos(ball.bearing), math.sin(ball.bearing),
+               ball.distance * s, age]
+    mates = sorted(sense.mates, key=lambda m: m.number)[: n - 1]
+    for m in mates:
+        values += [m.x * s, m.y * s, math.cos(m.heading), math.sin(m.heading), float(m.has_ball)]
+    values += [0.0] * (5 * (n - 1 - len(mates)))
+    seen = sorted(sense.opponents, key=lambda o: (o.x - sense.x) ** 2 + (o.y - sense.y) ** 2)[:n]
+    for o in seen:
+        values += [1.0, o.x * s, o.y * s]
+    values += [0.0] * (3 * (n - len(seen)))
+    ref = sense.referee
+    values += [1.0 if m.value == ref.mode else 0.0 for m in MODES]
+    spot = ref.restart_spot
+    values += [float(ref.restart == "own"), float(ref.restart == "opponent"), float(spot is not None),
+               spot[0] * s if spot else 0.0, spot[1] * s if spot else 0.0, float(ref.stopped),
+               (ref.own_score - ref.opponent_score) / 10, ref.clock / layout.half_duration, float(ref.half == 2)]
+    return values
+
+
+@pytest.mark.parametrize("perception", ["ideal", "realistic"])
+def test_observations_are_the_documented_encoding_bit_for_bit(perception: str) -> None:
+    e = parallel_env(match=quick_match("3v3"), perception=perception, action_format="box")
+    layout = e.observation_layout
+    observations, _ = e.reset(seed=3)
+    for agent in e.possible_agents:
+        e.action_space(agent).seed(3)
+    while e.agents:
+        senses = [e._senses[i] for i in e._rows]
+        expected = np.array([_reference_encoding(layout, sense) for sense in senses], dtype=np.float32)
+        np.clip(expected, layout.low, layout.high, out=expected)
+        for k, agent in enumerate(e.possible_agents):
+            assert observations[agent].tobytes() == expected[k].tobytes(), agent
+        observations, *_ = e.step({a: e.action_space(a).sample() for a in e.agents})

@@ -33,6 +33,14 @@ from robosoccer.units import GRAVITY, RAD_S_TO_RPM
 
 Array = NDArray[np.float64]
 
+def _packed(size: int, *entries: tuple[int, float]) -> Array:
+    """A vector of ``size`` numbers for the compiled code, ``entries`` = (index, value)."""
+    vector = np.zeros(size)
+    for index, value in entries:
+        vector[index] = value
+    return vector
+
+
 KICK_CLOSING_SPEED = 30.0
 """Fastest a ball and a kicker's seat close on each other, m/s (kicks reach ~8 m/s, robots
 ~3.2 m/s): farther apart than this covers in a decision period, a kick cannot fire in it."""
@@ -186,8 +194,8 @@ class Simulation:
         self._control_dt = 1.0 / self.rates.control_hz
         self._params = self._pack_params()
         motion = spec.motion
-        self._motion = np.zeros(kernel.MOTION_FIELDS)
-        for index, value in (
+        self._motion = _packed(
+            kernel.MOTION_FIELDS,
             (kernel.M_STATE2_HEADING_MIN, motion.state2_heading_min_deg),
             (kernel.M_STATE2_HEADING_MAX, motion.state2_heading_max_deg),
             (kernel.M_STATE2_PWM_MIN, motion.state2_pwm_min),
@@ -197,8 +205,7 @@ class Simulation:
             (kernel.M_STATE3_SPEED_MIN, motion.state3_speed_min_rpm),
             (kernel.M_STATE4_INNER_RATIO, motion.state4_inner_ratio),
             (kernel.M_STATE4_DEFAULT_SPEED, motion.state4_default_speed_rpm),
-        ):
-            self._motion[index] = value
+        )
         self._command_block = np.zeros((n, kernel.COMMAND_FIELDS))
         self._bulk: Bulk | None = None
         self.native = True
@@ -210,8 +217,8 @@ class Simulation:
     def _pack_params(self) -> Array:
         """The scalar inputs of the compiled steps (`kernel.P_*`), SI units."""
         spec, ball, wheel, hs, lim = self.spec, self.ball_spec, self.spec.wheel, self.spec.handler, self._motor_limits
-        params = np.zeros(kernel.PARAMS)
-        for index, value in (
+        return _packed(
+            kernel.PARAMS,
             (kernel.P_CURRENT_LIMIT, lim.current),
             (kernel.P_VISCOUS, lim.viscous),
             (kernel.P_INV_SPEED_SCALE, lim.inv_speed_scale),
@@ -241,9 +248,7 @@ class Simulation:
             (kernel.P_VOLTS_PER_PWM, spec.motor.supply_voltage / spec.motor.pwm_max),
             (kernel.P_PWM_SIGMA, self._pwm_sigma),
             (kernel.P_PER_REV, self.per_rev),
-        ):
-            params[index] = value
-        return params
+        )
 
     # -- commands -------------------------------------------------------------------------
 

@@ -169,11 +169,12 @@ def secure_cost(seconds: float, pairs: int) -> tuple[list[float], list[float]]:
     return opened, closed
 
 
-def isolation_rtfs(seconds: float, reps: int) -> tuple[list[float], list[float]]:
+def isolation_rtfs(seconds: float, reps: int) -> tuple[list[float], list[float], list[float]]:
     """Real-time factors of 5v5 (``--transport local``) with all ten controllers as user specs
-    (path copies of the ``team`` and ``chaser`` baselines, so not registered names): run out of
-    process (the default: ten worker processes) and in process (``--trust``), alternated in
-    this one run, worker start-up not counted."""
+    (path copies of the ``team`` and ``chaser`` baselines, so not registered names): out of
+    process with a worker per robot (the default: ten worker processes), with a worker per team
+    (``--worker-per team``: two), and in process (``--trust``), alternated in this one run,
+    worker start-up not counted. Returns (per robot, per team, in process)."""
     from robosoccer.isolation import Limits
     from robosoccer.transport.config import LinkConfig
 
@@ -181,14 +182,16 @@ def isolation_rtfs(seconds: float, reps: int) -> tuple[list[float], list[float]]
         "cyan": f"{Path(strategies.team.__file__)}:TeamPlay",
         "magenta": f"{Path(strategies.chaser.__file__)}:Chaser",
     }
-    isolated: list[float] = []
+    per_robot: list[float] = []
+    per_team: list[float] = []
     trusted: list[float] = []
+    modes = ((per_robot, {}), (per_team, {"per_team": True}), (trusted, {"trust": True}))
     for _ in range(reps):
-        for values, trust in ((isolated, False), (trusted, True)):
+        for values, limits in modes:
             with tempfile.TemporaryDirectory() as tmp:
-                link = LinkConfig(isolation=Limits(trust=trust, log_dir=Path(tmp)))
+                link = LinkConfig(isolation=Limits(log_dir=Path(tmp), **limits))
                 values.append(run_match_rtf("5v5", seconds, link=link, cyan=specs["cyan"], magenta=specs["magenta"]))
-    return isolated, trusted
+    return per_robot, per_team, trusted
 
 
 def peak_rss_mb(name: str, seconds: float) -> float:
@@ -295,14 +298,21 @@ def bench(quick: bool = False, progress: Callable[[str], None] | None = None) ->
         "rtf with --secure over rtf without, each pair run back to back",
     )
     note("real-time factor 5v5 with user strategies: isolated vs --trust")  # isolation's cost
-    isolated, trusted = isolation_rtfs(seconds, max(2, reps - 2))
+    isolated, teamed, trusted = isolation_rtfs(seconds, max(2, reps - 2))
     figures["rtf_5v5_isolated"] = _figure(
-        "rtf_5v5_isolated", "× real time", isolated, "10 worker processes (shared memory), user-spec baselines"
+        "rtf_5v5_isolated", "× real time", isolated, "a worker per robot: 10 processes (shared memory), user-spec baselines"
+    )
+    figures["rtf_5v5_isolated_per_team"] = _figure(
+        "rtf_5v5_isolated_per_team", "× real time", teamed, "a worker per team (--worker-per team): 2 processes"
     )
     figures["rtf_5v5_trusted"] = _figure("rtf_5v5_trusted", "× real time", trusted, "the same specs with --trust")
     figures["isolation_rtf_ratio"] = _figure(
         "isolation_rtf_ratio", "×", [a / b for a, b in zip(isolated, trusted, strict=True)],
-        "isolated / in process, pairs run side by side (goal >= 0.5)",
+        "a worker per robot / in process, run side by side",
+    )
+    figures["isolation_per_team_rtf_ratio"] = _figure(
+        "isolation_per_team_rtf_ratio", "×", [a / b for a, b in zip(teamed, trusted, strict=True)],
+        "a worker per team / in process, run side by side (goal >= 0.5)",
     )
     note("PettingZoo env steps per second (3v3, random actions)")
     try:

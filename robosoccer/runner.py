@@ -37,7 +37,7 @@ import strategies
 from robosoccer.command import Command, is_valid, problem
 from robosoccer.fault import Fault
 from robosoccer.isolation.limits import DEFAULT_BUDGET_S, Limits
-from robosoccer.isolation.player import DecisionStats, WorkerPlayer
+from robosoccer.isolation.player import DecisionStats, Worker, WorkerPlayer
 from robosoccer.sense import MatchInfo, Sense
 
 
@@ -102,7 +102,8 @@ class Runner:
 
     def __init__(self, players: Sequence[Any]) -> None:
         self._players: list[InProcessPlayer | WorkerPlayer] = []
-        self._workers: dict[int, WorkerPlayer] = {}
+        self._workers: dict[int, Worker] = {}
+        """The live workers by reply pipe (a team's worker once, however many robots it holds)."""
         self._poll = select.poll()
         for player in players:
             if isinstance(player, InProcessPlayer | WorkerPlayer):
@@ -110,9 +111,11 @@ class Runner:
             else:
                 self._players.append(InProcessPlayer(player))
             if isinstance(self._players[-1], WorkerPlayer):
-                worker = self._players[-1]
-                self._workers[worker.fd] = worker
-                self._poll.register(worker.fd, select.POLLIN)
+                worker = self._players[-1].worker
+                if worker.fd not in self._workers:
+                    self._workers[worker.fd] = worker
+                    self._poll.register(worker.fd, select.POLLIN)
+        self._all_workers = list(self._workers.values())
         self._asked = [True] * len(self._players)
         """Which players the last `request` handed a sense."""
         self.players = [p.strategy if isinstance(p, InProcessPlayer) else p for p in self._players]
@@ -120,20 +123,37 @@ class Runner:
 
     @classmethod
     def of(cls, specs: Sequence[str], limits: Limits | None = None, labels: Sequence[str] | None = None,
-           logs: Sequence[Path | None] | None = None) -> Runner:
+           logs: Sequence[Path | None] | None = None, teams: Sequence[str] | None = None) -> Runner:
         """A fresh player for each spec (`make_player`); without ``limits`` every strategy is
-        called in process (the registered baselines always are)."""
+        called in process (the registered baselines always are). With `Limits.per_team`, the
+        isolated robots of one of ``teams`` (each robot's team) share one `Worker`."""
         if limits is None:
             limits = Limits(trust=True)
         labels = labels or [f"robot {i}" for i in range(len(specs))]
         logs = logs or [None] * len(specs)
+        teams = teams or labels
+        groups: dict[tuple[str, str], list[int]] = {}
+        if limits.per_team:
+            for index, (spec, team) in enumerate(zip(specs, teams, strict=True)):
+                if limits.isolates(spec):
+                    groups.setdefault((team, spec), []).append(index)
         players: list[Any] = []
+        workers: list[Worker] = []
+        slots: dict[int, tuple[Worker, int]] = {}
         try:
-            for spec, label, log in zip(specs, labels, logs, strict=True):
-                players.append(make_player(spec, limits, label, log))
+            for (_, spec), members in groups.items():
+                workers.append(Worker(spec, limits, [labels[i] for i in members], logs[members[0]]))
+                slots.update({index: (workers[-1], slot) for slot, index in enumerate(members)})
+            for index, (spec, label, log) in enumerate(zip(specs, labels, logs, strict=True)):
+                if index in slots:
+                    players.append(WorkerPlayer(spec, limits, label, log, *slots[index]))
+                else:
+                    players.append(make_player(spec, limits, label, log))
         except BaseException:
             for player in players:
                 player.close()
+            for worker in workers:
+                worker.close()
             raise
         return cls(players)
 
@@ -152,6 +172,8 @@ class Runner:
         at once, each within its start budget; a failure there is its robot's fault)."""
         for player, info, rng in zip(self._players, infos, rngs, strict=True):
             player.start_reset(info, rng)
+        for worker in self._all_workers:
+            worker.flush()
         self._wait()
 
     def request(self, senses: Sequence[Sense | None]) -> None:
@@ -161,6 +183,8 @@ class Runner:
         for player, sense in zip(self._players, senses, strict=True):
             if sense is not None:
                 player.send(sense)
+        for worker in self._all_workers:
+            worker.flush()
 
     def collect(self) -> list[Command | Fault | None]:
         """Every strategy's answer to the senses of `request` (same order; None for a robot that

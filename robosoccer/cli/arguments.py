@@ -128,9 +128,10 @@ def say(command: str, message: str) -> None:
     print(f"robosoccer {command}: {message}", file=sys.stderr)
 
 
-def add_isolation(parser: Arguments) -> None:
-    """``--trust``, ``--budget S``, ``--start-budget S``, ``--memory MIB``: where the strategies that
-    are not registered baselines run, and their limits (docs/isolation.md)."""
+def add_isolation(parser: Arguments, teams: bool = False) -> None:
+    """``--trust``, ``--budget S``, ``--start-budget S``, ``--memory MIB`` (and with ``teams``,
+    ``--worker-per robot|team``): where the strategies that are not registered baselines run, and
+    their limits (docs/isolation.md)."""
     from robosoccer.isolation.limits import DEFAULT_BUDGET_S, DEFAULT_MEMORY_MIB, DEFAULT_START_S
 
     parser.add_argument(
@@ -151,6 +152,13 @@ def add_isolation(parser: Arguments) -> None:
         "--memory", type=memory_mib, default=DEFAULT_MEMORY_MIB, metavar="MIB",
         help=f"address-space limit of each strategy worker, MiB, 64 to 1048576 (default {DEFAULT_MEMORY_MIB})",
     )
+    if teams:
+        parser.add_argument(
+            "--worker-per", choices=("robot", "team"), default="robot",
+            help="with --transport local: a worker process per robot (default: a hang, crash or memory "
+            "fault costs only that robot) or per team (faster: one round trip per team and decision, but "
+            "such a fault costs the whole team, and the budget is for the team's whole answer)",
+        )
 
 
 def memory_mib(text: str) -> int:
@@ -168,4 +176,7 @@ def isolation_limits(args: argparse.Namespace) -> Limits:
     """The `Limits` of `add_isolation`'s flags."""
     from robosoccer.isolation import Limits
 
-    return Limits(budget=args.budget, start=args.start_budget, memory_mib=args.memory, trust=args.trust)
+    return Limits(
+        budget=args.budget, start=args.start_budget, memory_mib=args.memory, trust=args.trust,
+        per_team=getattr(args, "worker_per", "robot") == "team",
+    )

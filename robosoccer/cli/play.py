@@ -131,7 +131,7 @@ def add_parser(sub: Subparsers) -> None:
         "127.0.0.1; MSL's port is 28097); their worldstates go into the record",
     )
     add_isolation(play.add_argument_group("isolation", "where strategies that are not registered baselines run "
-                                          "(docs/isolation.md)"))
+                                          "(docs/isolation.md)"), teams=True)
     play.set_defaults(run=run)
 
 

@@ -3,9 +3,15 @@
 One anonymous shared-memory file (``memfd``, mapped by both processes; nothing is named, so a
 killed engine leaves nothing behind in ``/dev/shm``) holds two areas:
 
-    request   offset 0               header ``<QBI`` (seq, kind, payload length), payload at 16
-    reply     offset `REQUEST_BYTES` ``<QBqddBdBH`` (seq, status, state, heading_deg, speed_rpm,
-                                     handler, kick, fault kind, detail length), detail (UTF-8) after
+    request   offset 0                              header ``<QBI`` (seq, kind, payload length),
+                                                    payload at 16
+    reply i   offset `REQUEST_BYTES` + i·`SLOT_BYTES` ``<QBqddBdBH`` (seq, status, state, heading_deg,
+                                                    speed_rpm, handler, kick, fault kind, detail
+                                                    length), detail (UTF-8) after
+
+A worker holds the strategies of one robot (the default) or of a whole team (``--worker-per
+team``): robot i of the worker answers in reply slot i, and one wake-up byte says that every
+slot asked has its answer.
 
 Two pipes carry only wake-ups, one byte each: engine → worker "a request is there", worker →
 engine "a reply is there". A blocked ``read``/``poll`` costs no CPU (no spin loop: the machine
@@ -33,22 +39,25 @@ from typing import Final
 
 REQUEST_BYTES: Final = 1 << 16
 """Size of the request area, bytes (an 11 v 11 sense is about 1.5 kB)."""
-REPLY_BYTES: Final = 1 << 12
-"""Size of the reply area, bytes."""
-SIZE: Final = REQUEST_BYTES + REPLY_BYTES
+SLOT_BYTES: Final = 1 << 10
+"""Size of one robot's reply slot, bytes."""
+MAX_SLOTS: Final = 11
+"""Most robots one worker answers for (a team of 11)."""
+SIZE: Final = REQUEST_BYTES + MAX_SLOTS * SLOT_BYTES
 REQUEST = struct.Struct("<QBI")
 """Request header: seq, kind (`RESET` or `DECIDE`), payload length."""
 REQUEST_PAYLOAD: Final = 16
 """Offset of a request's payload, bytes."""
 REPLY = struct.Struct("<QBqddBdBH")
 """Reply: seq, status, state, heading_deg, speed_rpm, handler, kick, fault kind index, detail length."""
-MAX_DETAIL_BYTES: Final = REPLY_BYTES - REPLY.size
+MAX_DETAIL_BYTES: Final = SLOT_BYTES - REPLY.size
 """Longest fault detail a reply carries, bytes."""
 
 RESET: Final = 1
-"""Request: reset the strategy; payload = pickle of (`MatchInfo`, `numpy.random.Generator`)."""
+"""Request: reset the strategies; payload = pickle of a list, per slot, of (`MatchInfo`,
+`numpy.random.Generator`), or None for a slot not to reset (its strategy failed to start)."""
 DECIDE: Final = 2
-"""Request: decide; payload = the `Sense` in msgpack."""
+"""Request: decide; payload = msgpack of a list, per slot, of the `Sense` (None: not asked)."""
 
 READY: Final = 1
 """Reply status: the strategy is made and reset."""
@@ -123,11 +132,12 @@ class Channel:
             return False
         return True if data else None
 
-    def read_reply(self) -> Reply:
-        """The reply area as it is now (see the module docstring: untrusted)."""
+    def read_reply(self, slot: int = 0) -> Reply:
+        """Reply slot ``slot`` as it is now (see the module docstring: untrusted)."""
         view = self.view
-        seq, status, state, heading, speed, handler, kick, kind, length = REPLY.unpack_from(view, REQUEST_BYTES)
-        start = REQUEST_BYTES + REPLY.size
+        offset = REQUEST_BYTES + slot * SLOT_BYTES
+        seq, status, state, heading, speed, handler, kick, kind, length = REPLY.unpack_from(view, offset)
+        start = offset + REPLY.size
         raw = bytes(view[start:start + min(length, MAX_DETAIL_BYTES)])
         return Reply(seq, status, (state, heading, speed, handler, kick), kind, raw.decode("utf-8", "replace"))
 
@@ -167,11 +177,16 @@ class WorkerEnd:
         fields: tuple[int, float, float, int, float] = (0, 0.0, 0.0, 0, 0.0),
         kind: int = 0,
         detail: str = "",
+        slot: int = 0,
     ) -> None:
-        """Write a reply and wake the engine (`BrokenPipeError` if the engine is gone)."""
+        """Write reply slot ``slot`` (the engine reads it after `wake`)."""
         raw = detail.encode("utf-8", "replace")[:MAX_DETAIL_BYTES]
         view = self.view
-        start = REQUEST_BYTES + REPLY.size
+        offset = REQUEST_BYTES + slot * SLOT_BYTES
+        start = offset + REPLY.size
         view[start:start + len(raw)] = raw
-        REPLY.pack_into(view, REQUEST_BYTES, seq, status, *fields, kind, len(raw))
+        REPLY.pack_into(view, offset, seq, status, *fields, kind, len(raw))
+
+    def wake(self) -> None:
+        """Every slot asked has its reply: wake the engine (`BrokenPipeError` if it is gone)."""
         os.write(self.reply_w, b"\x01")

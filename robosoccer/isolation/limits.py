@@ -47,6 +47,11 @@ class Limits:
     crash or ``os._exit`` of a strategy ends the match."""
     log_dir: Path = Path("records")
     """Folder of the strategies' log files (one per team, created only for isolated strategies)."""
+    per_team: bool = False
+    """One worker per team instead of per robot (``--worker-per team``; ``--transport local``):
+    one process and one round trip per team and decision, so faster; but a fault that takes the
+    process (a hang, a crash, memory) costs all the team's robots, and `budget` is for the whole
+    team's answer."""
 
     def __post_init__(self) -> None:
         for name in ("budget", "start"):

@@ -1,4 +1,5 @@
-"""The strategy worker: one robot's strategy in its own process (``python -m robosoccer.isolation.worker``).
+"""The strategy worker: one robot's strategy (or one team's) in its own process
+(``python -m robosoccer.isolation.worker``).
 
 Started by `robosoccer.isolation.player.WorkerPlayer` with the descriptors of its `Channel`
 (shared memory, request pipe, reply pipe) and, optionally, of the team's log file. In order:
@@ -9,11 +10,12 @@ Started by `robosoccer.isolation.player.WorkerPlayer` with the descriptors of it
    when its parent dies (Linux ``PR_SET_PDEATHSIG``), so even a hung strategy is no orphan;
 3. its address space is limited to the memory budget (``resource.setrlimit(RLIMIT_AS)``): a
    bigger allocation raises `MemoryError` (the fault ``memory``);
-4. the strategy is made (``__init__``), then every request is answered: ``reset`` → READY, each
-   sense → the command or the fault (`robosoccer.runner.decide`). Everything the strategy
-   raises is its fault, also `SystemExit` and `KeyboardInterrupt`: this process is in its own
-   session, so a Ctrl-C at the terminal never reaches it. A failure in ``__init__`` or
-   ``reset`` is the answer to every later request.
+4. the strategy of each of its ``--slots`` robots is made (``__init__``), then every request
+   is answered slot by slot: ``reset`` → READY, each sense → the command or the fault
+   (`robosoccer.runner.decide`), then one wake-up. Everything a strategy raises is its robot's
+   fault, also `SystemExit` and `KeyboardInterrupt`: this process is in its own session, so a
+   Ctrl-C at the terminal never reaches it. A failure in ``__init__`` or ``reset`` is that
+   robot's answer to every later request.
 
 It ends when the engine closes its end of the request pipe (EOF), or is killed.
 """
@@ -35,7 +37,7 @@ import msgspec
 import strategies
 from robosoccer.command import Command
 from robosoccer.fault import FAULT_KINDS, Fault
-from robosoccer.isolation.channel import COMMAND, DECIDE, FAULT, READY, RESET, WorkerEnd
+from robosoccer.isolation.channel import COMMAND, DECIDE, FAULT, MAX_SLOTS, READY, RESET, WorkerEnd
 from robosoccer.runner import decide
 from robosoccer.sense import Sense
 
@@ -70,48 +72,61 @@ def _limit_memory(limit: int) -> None:
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
 
-def _fault_reply(end: WorkerEnd, seq: int, fault: Fault) -> None:
-    end.reply(seq, FAULT, kind=FAULT_KINDS.index(fault.kind), detail=fault.detail)
+def _fault_reply(end: WorkerEnd, seq: int, fault: Fault, slot: int) -> None:
+    end.reply(seq, FAULT, kind=FAULT_KINDS.index(fault.kind), detail=fault.detail, slot=slot)
 
 
-def _answer(end: WorkerEnd, seq: int, answer: Command | Fault) -> None:
+def _answer(end: WorkerEnd, seq: int, answer: Command | Fault, slot: int) -> None:
     if isinstance(answer, Fault):
-        _fault_reply(end, seq, answer)
+        _fault_reply(end, seq, answer, slot)
         return
     fields = (answer.state, float(answer.heading_deg), float(answer.speed_rpm), int(answer.handler), float(answer.kick))
-    end.reply(seq, COMMAND, fields)
+    end.reply(seq, COMMAND, fields, slot=slot)
 
 
-def serve(end: WorkerEnd, spec: str) -> None:
-    """Make the strategy and answer requests until the engine is gone (see the module docstring)."""
-    failed: Fault | None = None
-    strategy = None
+def _make(spec: str) -> strategies.Strategy | Fault:
     try:
-        strategy = strategies.make(spec)
+        return strategies.make(spec)
     except BaseException as exc:
-        failed = Fault.raised(exc)
-    senses = msgspec.msgpack.Decoder(Sense)
+        return Fault.raised(exc)
+
+
+def serve(end: WorkerEnd, spec: str, slots: int = 1) -> None:
+    """Make a strategy per slot and answer requests until the engine is gone (see the module
+    docstring)."""
+    made = [_make(spec) for _ in range(slots)]
+    senses = msgspec.msgpack.Decoder(list[Sense | None])
     while (request := end.next_request()) is not None:
         seq, kind, payload = request
-        if failed is not None or strategy is None:
-            _fault_reply(end, seq, failed or Fault("strategy_error", "no strategy"))
-            continue
         if kind == RESET:
-            info, rng = pickle.loads(payload)  # the engine's own bytes
-            try:
-                strategy.reset(info, rng)
-            except BaseException as exc:
-                failed = Fault.raised(exc)
-                _fault_reply(end, seq, failed)
-                continue
-            end.reply(seq, READY)
+            for slot, item in enumerate(pickle.loads(payload)):  # the engine's own bytes
+                strategy = made[slot] if slot < slots else Fault("strategy_error", "no such slot")
+                if item is None:
+                    continue
+                if isinstance(strategy, Fault):
+                    _fault_reply(end, seq, strategy, slot)
+                    continue
+                try:
+                    strategy.reset(*item)
+                except BaseException as exc:
+                    made[slot] = Fault.raised(exc)
+                    _fault_reply(end, seq, made[slot], slot)  # type: ignore[arg-type]
+                    continue
+                end.reply(seq, READY, slot=slot)
         elif kind == DECIDE:
-            sense = senses.decode(payload)
-            try:
-                answer = decide(strategy, sense)
-            except BaseException as exc:
-                answer = Fault.raised(exc)
-            _answer(end, seq, answer)
+            for slot, sense in enumerate(senses.decode(payload)[:slots]):
+                if sense is None:
+                    continue
+                strategy = made[slot]
+                if isinstance(strategy, Fault):
+                    _fault_reply(end, seq, strategy, slot)
+                    continue
+                try:
+                    answer = decide(strategy, sense)
+                except BaseException as exc:
+                    answer = Fault.raised(exc)
+                _answer(end, seq, answer, slot)
+        end.wake()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -121,6 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--log-fd", type=int, default=-1)
     parser.add_argument("--memory", type=int, default=0, help="address-space limit, bytes (0: none)")
     parser.add_argument("--label", default="strategy")
+    parser.add_argument("--slots", type=int, default=1, help="robots this worker answers for")
     parser.add_argument("spec")
     args = parser.parse_args(argv)
     memory_fd, request_r, reply_w = (int(v) for v in args.fds.split(","))
@@ -130,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     end = WorkerEnd(memory_fd, request_r, reply_w)
     _limit_memory(args.memory)
     with contextlib.suppress(BrokenPipeError):  # the engine is gone
-        serve(end, args.spec)
+        serve(end, args.spec, max(1, min(args.slots, MAX_SLOTS)))
     sys.stdout.flush()
     os._exit(0)  # no interpreter teardown: a strategy's atexit hooks or threads cannot hold it
 

@@ -92,6 +92,8 @@ class LinkConfig:
             require(not self.remote, "remote controllers need --transport zenoh")
             require(not self.listen and not self.connect, "endpoints need --transport zenoh")
             require(self.secure is None, "--secure needs --transport zenoh")
+        else:  # over zenoh each robot's main controller holds its own robot's worker
+            require(not self.isolation.per_team, "--worker-per team needs --transport local")
         for endpoint in (*self.listen, *self.connect):
             check_endpoint(endpoint)
         for team, number in self.remote:

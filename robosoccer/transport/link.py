@@ -91,6 +91,7 @@ class LocalLink:
             self.config.isolation,
             labels=[f"{r.team.value}/{r.number}" for r in robots],
             logs=[self.logs[r.team.value] for r in robots],
+            teams=[r.team.value for r in robots],
         )
         runner.reset([match.info(r) for r in robots], [match.strategy_rng(i) for i in range(len(robots))])
         if self.pacer is not None:

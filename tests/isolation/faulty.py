@@ -150,3 +150,9 @@ class ByRobotTimed(ByRobot):
     """The wall-clock kinds: magenta's robots sleep and spin."""
 
     ROSTER: ClassVar[dict[str, tuple[type, ...]]] = {"magenta": (Sleep, Spin)}
+
+
+class ByRobotTeam(ByRobot):
+    """For a worker per team: magenta's robot 0 is good, robot 1 ends the process (``os._exit``)."""
+
+    ROSTER: ClassVar[dict[str, tuple[type, ...]]] = {"magenta": (Good, OsExit)}

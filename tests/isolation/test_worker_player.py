@@ -22,16 +22,17 @@ from robosoccer.runner import Runner
 
 def test_a_reply_is_believed_only_as_far_as_it_checks_out(tmp_path: Path) -> None:
     player = WorkerPlayer("idle", Limits(), "cyan/0", tmp_path / "w.log")  # a real worker process
+    worker = player.worker
     try:
-        player._seq = 2  # a decision, not the reset
-        assert player._judge(COMMAND, (1, 90.0, 100.0, 1, 0.0), 0, "") == Command(1, 90.0, 100.0, True)
-        nan = player._judge(COMMAND, (1, math.nan, 100.0, 0, 0.0), 0, "")
+        worker._seq = 2  # a decision, not the reset
+        assert worker._judge(0, COMMAND, (1, 90.0, 100.0, 1, 0.0), 0, "") == Command(1, 90.0, 100.0, True)
+        nan = worker._judge(0, COMMAND, (1, math.nan, 100.0, 0, 0.0), 0, "")
         assert nan == Fault("invalid_command", "invalid Command: heading_deg must be finite, got nan")
-        assert player._judge(COMMAND, (99, 0.0, 0.0, 0, 0.0), 0, "").kind == "invalid_command"
-        assert player._judge(COMMAND, (1, 0.0, 0.0, 7, 0.0), 0, "").kind == "invalid_command"
-        assert player._judge(FAULT, (0, 0.0, 0.0, 0, 0.0), 250, "x").kind == "invalid_command"
-        assert player._judge(9, (0, 0.0, 0.0, 0, 0.0), 0, "").kind == "invalid_command"
-        assert player._judge(FAULT, (0, 0.0, 0.0, 0, 0.0), 3, "killed").kind == "crash"
+        assert worker._judge(0, COMMAND, (99, 0.0, 0.0, 0, 0.0), 0, "").kind == "invalid_command"
+        assert worker._judge(0, COMMAND, (1, 0.0, 0.0, 7, 0.0), 0, "").kind == "invalid_command"
+        assert worker._judge(0, FAULT, (0, 0.0, 0.0, 0, 0.0), 250, "x").kind == "invalid_command"
+        assert worker._judge(0, 9, (0, 0.0, 0.0, 0, 0.0), 0, "").kind == "invalid_command"
+        assert worker._judge(0, FAULT, (0, 0.0, 0.0, 0, 0.0), 3, "killed").kind == "crash"
     finally:
         player.close()
     assert player.process.returncode is not None, "close() ends the worker"
@@ -70,6 +71,6 @@ def test_a_silly_flag_is_one_line_and_exit_2(flag: list[str], tmp_path: Path) ->
     assert not (tmp_path / "records").exists()
 
 
-def test_the_bench_figure_runs_both_ways() -> None:
-    isolated, trusted = isolation_rtfs(0.5, 1)
-    assert len(isolated) == len(trusted) == 1 and isolated[0] > 0 and trusted[0] > 0
+def test_the_bench_figure_runs_all_three_ways() -> None:
+    isolated, teamed, trusted = isolation_rtfs(0.5, 1)
+    assert len(isolated) == len(teamed) == len(trusted) == 1 and min(isolated + teamed + trusted) > 0

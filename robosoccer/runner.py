@@ -75,10 +75,18 @@ class InProcessPlayer:
 
     def take(self) -> Command | Fault:
         assert self._sense is not None, "send() first"
-        started = time.perf_counter()
+        clock = time.perf_counter
+        started = clock()
         answer = decide(self.strategy, self._sense)
-        self.stats.decisions += 1
-        self.stats.note(time.perf_counter() - started, self.budget)
+        seconds = clock() - started
+        stats = self.stats  # DecisionStats.note, inlined: this runs for every robot and decision
+        stats.decisions += 1
+        stats.timed += 1
+        stats.total += seconds
+        if seconds > stats.longest:
+            stats.longest = seconds
+        if seconds > self.budget:
+            stats.overruns += 1
         return answer
 
     def close(self) -> None:

@@ -30,7 +30,6 @@ its SHA-256) depend only on its content, not on the order a dict was built in.
 from __future__ import annotations
 
 import dataclasses
-import math
 import struct
 import zlib
 from collections.abc import Mapping
@@ -120,13 +119,19 @@ def plain(value: Any, name: str = "value") -> Any:
         raise exc.error(f"{path}: {exc.problem}") from None
 
 
-def _plain(value: Any) -> Any:  # noqa: PLR0911 - one return per plain type reads as a table
+_FIELD_NAMES: dict[type, tuple[str, ...]] = {}
+"""The field names of each dataclass `_plain` has met (``dataclasses.fields`` is slow)."""
+
+
+def _nan() -> _UnfitError:
+    return _UnfitError("NaN cannot be recorded (it never equals itself, so replay could not verify it)", ValueError)
+
+
+def _plain(value: Any) -> Any:  # noqa: PLR0911, PLR0912 - one return per plain type reads as a table
     kind = type(value)
     if kind is float:
-        if math.isnan(value):
-            raise _UnfitError(
-                "NaN cannot be recorded (it never equals itself, so replay could not verify it)", ValueError
-            )
+        if value != value:  # NaN, the one float unequal to itself
+            raise _nan()
         return value
     if kind is str or kind is bool or value is None or kind is bytes:
         return value
@@ -134,29 +139,40 @@ def _plain(value: Any) -> Any:  # noqa: PLR0911 - one return per plain type read
         if not _INT_MIN <= value <= _INT_MAX:
             raise _UnfitError(f"integer {value} does not fit msgpack's 64 bits", ValueError)
         return value
-    if isinstance(value, Mapping):
-        out: dict[str, Any] = {}
-        for raw_key, item in value.items():
-            if not isinstance(raw_key, str):
-                raise _UnfitError(f"dict key {raw_key!r} is not a str", TypeError)
-            key = str.__str__(raw_key)
-            try:
-                out[key] = _plain(item)
-            except _UnfitError as exc:
-                exc.where.append(f".{key}")
-                raise
-        return out
-    if isinstance(value, list | tuple):
+    if kind is list or kind is tuple or (kind is not dict and isinstance(value, list | tuple)):
         items = []
+        append = items.append
         for index, item in enumerate(value):
+            if type(item) is float and item == item:  # the common case (a record is mostly floats), inline
+                append(item)
+                continue
             try:
-                items.append(_plain(item))
+                append(_plain(item))
             except _UnfitError as exc:
                 exc.where.append(f"[{index}]")
                 raise
         return items
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return _plain({field.name: getattr(value, field.name) for field in dataclasses.fields(value)})
+    if kind is dict or isinstance(value, Mapping):
+        out: dict[str, Any] = {}
+        for raw_key, item in value.items():
+            if type(raw_key) is not str:
+                if not isinstance(raw_key, str):
+                    raise _UnfitError(f"dict key {raw_key!r} is not a str", TypeError)
+                raw_key = str.__str__(raw_key)
+            if type(item) is float and item == item:
+                out[raw_key] = item
+                continue
+            try:
+                out[raw_key] = _plain(item)
+            except _UnfitError as exc:
+                exc.where.append(f".{raw_key}")
+                raise
+        return out
+    names = _FIELD_NAMES.get(kind)
+    if names is None and dataclasses.is_dataclass(value) and not isinstance(value, type):
+        names = _FIELD_NAMES[kind] = tuple(field.name for field in dataclasses.fields(value))
+    if names is not None:
+        return _plain({name: getattr(value, name) for name in names})
     if isinstance(value, str):
         return str.__str__(value)
     if isinstance(value, int):

@@ -1,11 +1,18 @@
-"""`Goalkeeper`: stands on a line in front of its goal where the ball's path will cross it.
+"""`Goalkeeper`: narrows the angle on the line from its goal centre to the ball, and steps into shots.
+
+A full-power shot (8 m/s) from 4 m is in the net in half a second, while the robot's
+acceleration limit lets it move ~0.15 m: the keeper's position, not its reaction, makes a save.
+So it stands on the line from the goal centre to the ball (`guard_point`), as far out as a real
+keeper comes to narrow the angle: `NARROW` of the ball's distance, at least `LINE` and at most
+`OUT_MAX` out (inside its penalty area), clamped to the goal mouth. Its body (0.51 m, plus the
+ball's width) then hides a larger part of the goal from the ball: from 4 m straight on, 0.8 m
+out it covers 45 % of the 2 m goal, 1.6 m out 61 %.
 
 The ball's velocity comes from `kit.BallTracker`. A ball rolling toward the goal line faster
-than `SHOT_SPEED` is a shot: the keeper moves sideways (state 1, any heading, facing kept) to
-where the ball's path crosses its line, clamped to the goal mouth. Any other ball is shadowed:
-the keeper stands where the line from the goal centre to the ball crosses its line, so a
-straight shot meets it. A slow ball in or just round the penalty area near the keeper is cleared (caught
-and passed out to a team-mate, or played wide): the outfield leaves that zone to it.
+than `SHOT_SPEED` is a shot: the keeper moves (state 1, facing kept) to where the ball's path
+crosses its own x, clamped to the goal mouth. A slow ball in or just round the penalty area
+near the keeper is cleared (caught and passed out to a team-mate, or played wide): the outfield
+leaves that zone to it. A keeper that ends up behind its goal line goes round the post first.
 """
 
 from __future__ import annotations
@@ -19,48 +26,72 @@ from strategies.team.kit import BallPath, distance, pass_power
 from strategies.team.role import Role
 
 LINE = 0.8
-"""Distance of the keeper's line in front of its goal line, m."""
+"""Least distance of the keeper from its goal centre, m."""
+NARROW = 0.4
+"""How far out the keeper comes, as a fraction of the ball's distance from the goal centre."""
+OUT_MAX = 1.7
+"""Most distance of the keeper from its goal centre, m (inside the 2.25 m penalty area with
+its body and a margin)."""
 SHOT_SPEED = 0.8
 """A ball faster than this toward the goal line is a shot to block, m/s."""
 CLEAR_REACH = 2.0
 """The keeper goes for a slow ball in its penalty area this near, m."""
 
 
+def guard_point(bx: float, by: float, half_length: float, goal_width: float) -> tuple[float, float]:
+    """Where the keeper stands for a ball at (``bx``, ``by``), team frame m (its goal at x =
+    −``half_length``): on the line from the goal centre to the ball, `NARROW` of the ball's
+    distance out (between `LINE` and `OUT_MAX`), y clamped to the goal mouth less 0.2 m, x at
+    least 0.5 m out."""
+    gx = -half_length
+    dx, dy = bx - gx, by
+    reach = max(1e-6, math.hypot(dx, dy))
+    out = min(OUT_MAX, max(LINE, NARROW * reach))
+    half = goal_width / 2 - 0.2
+    x = max(gx + 0.5, gx + out * dx / reach)
+    y = max(-half, min(half, out * dy / reach))
+    return x, y
+
+
 class Goalkeeper(Role):
     """Blocks shots from the ball's path; shadows the ball otherwise; clears slow balls."""
 
     def spot(self, sense: Sense) -> tuple[float, float]:
-        return self.line_x(), self.shadow_y(sense.ball.x, sense.ball.y)
-
-    def line_x(self) -> float:
-        return -self.info.pitch_length / 2 + LINE
-
-    def shadow_y(self, bx: float, by: float) -> float:
-        """Where the line from the goal centre to the ball crosses the keeper's line, clamped to
-        the goal mouth, m."""
-        goal_x = -self.info.pitch_length / 2
-        y = by * LINE / max(LINE, bx - goal_x)
-        return self.clamp_mouth(y)
+        info = self.info
+        return guard_point(sense.ball.x, sense.ball.y, info.pitch_length / 2, info.goal_width)
 
     def clamp_mouth(self, y: float) -> float:
         half = self.info.goal_width / 2 - 0.2
         return max(-half, min(half, y))
 
-    def block_y(self, path: BallPath | None) -> float | None:
-        """Where a shot's path crosses the keeper's line (None: no shot coming)."""
+    def block_y(self, sense: Sense, path: BallPath | None) -> float | None:
+        """Where a shot's path crosses the keeper's x (None: no shot coming)."""
         if path is None or path.vx > -SHOT_SPEED:
             return None
-        crossing = path.crossing_y(self.line_x())
+        crossing = path.crossing_y(sense.x)
         if crossing is None or abs(crossing) > self.info.goal_width / 2 + 0.6:
             return None
         return self.clamp_mouth(crossing)
 
+    def round_the_post(self, sense: Sense) -> tuple[float, float] | None:
+        """Behind its goal line (pushed there, or after a clearance): the point beside the post
+        to go to first, so it does not drive into the back of its own net; else None."""
+        info = self.info
+        goal_x = -info.pitch_length / 2
+        if sense.x > goal_x + 0.1:
+            return None
+        side = 1.0 if sense.y >= 0 else -1.0
+        return goal_x + 0.6, side * (info.goal_width / 2 + info.robot_radius + 0.4)
+
     def without_ball(self, sense: Sense, path: BallPath | None) -> Command:
         info = self.info
         ball = sense.ball
-        block = self.block_y(path)
+        detour = self.round_the_post(sense)
+        if detour is not None:
+            return go_to(sense, info, *detour, top_speed=2.0)
+        block = self.block_y(sense, path)
         if block is not None:
-            return go_to(sense, info, self.line_x(), block, top_speed=3.0, gain=6.0)
+            return go_to(sense, info, sense.x, block, top_speed=3.0, gain=6.0)
         slow = path is None or path.speed < 1.0
         in_front = ball.x > sense.x + 0.15  # never drive a ball that is behind it toward the goal
         # the outfield leaves the area and a margin round it (`Role.area_reach`) to the keeper

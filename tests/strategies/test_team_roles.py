@@ -33,10 +33,10 @@ def _shot(seed: int, aim_y: float, bearing: float, keeper: bool) -> bool:
     sx, sy = half - 6.0 * math.cos(bearing), 6.0 * math.sin(bearing)
     angle = math.atan2(aim_y - sy, half - sx)
     poses = {(CYAN, 0): (sx, sy, angle)}
-    # the keeper stands where it has been tracking the ball to: on its line, in the ball's shadow
-    line = half - goalkeeper.LINE
-    shadow = sy * goalkeeper.LINE / (half - sx)
-    poses[(MAGENTA, 0)] = (line, shadow, math.pi) if keeper else far_corner(config, 0)
+    # the keeper stands where it has been tracking the ball to (magenta's team frame is the
+    # world turned half round: its goal at -x)
+    tx, ty = goalkeeper.guard_point(-sx, -sy, half, config.pitch_spec().goal_width)
+    poses[(MAGENTA, 0)] = (-tx, -ty, math.pi) if keeper else far_corner(config, 0)
     for k in range(1, 5):
         poses[(CYAN, k)] = far_corner(config, k)
         poses[(MAGENTA, k)] = (far_corner(config, k)[0], -far_corner(config, k)[1], 0.0)

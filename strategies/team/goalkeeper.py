@@ -30,23 +30,26 @@ LINE = 0.8
 NARROW = 0.4
 """How far out the keeper comes, as a fraction of the ball's distance from the goal centre."""
 OUT_MAX = 1.7
-"""Most distance of the keeper from its goal centre, m (inside the 2.25 m penalty area with
-its body and a margin)."""
+"""Most distance of the keeper from its goal centre, m, and never so far that its body leaves
+the penalty area (less a 0.1 m margin): 1.7 m in MSL's 2.25 m area, 1.15 m in the minimum
+field's 1.5 m one."""
 SHOT_SPEED = 0.8
 """A ball faster than this toward the goal line is a shot to block, m/s."""
 CLEAR_REACH = 2.0
 """The keeper goes for a slow ball in its penalty area this near, m."""
 
 
-def guard_point(bx: float, by: float, half_length: float, goal_width: float) -> tuple[float, float]:
+def guard_point(
+    bx: float, by: float, half_length: float, goal_width: float, out_max: float = OUT_MAX
+) -> tuple[float, float]:
     """Where the keeper stands for a ball at (``bx``, ``by``), team frame m (its goal at x =
     −``half_length``): on the line from the goal centre to the ball, `NARROW` of the ball's
-    distance out (between `LINE` and `OUT_MAX`), y clamped to the goal mouth less 0.2 m, x at
+    distance out (between `LINE` and ``out_max``), y clamped to the goal mouth less 0.2 m, x at
     least 0.5 m out."""
     gx = -half_length
     dx, dy = bx - gx, by
     reach = max(1e-6, math.hypot(dx, dy))
-    out = min(OUT_MAX, max(LINE, NARROW * reach))
+    out = min(out_max, max(LINE, NARROW * reach))
     half = goal_width / 2 - 0.2
     x = max(gx + 0.5, gx + out * dx / reach)
     y = max(-half, min(half, out * dy / reach))
@@ -58,7 +61,12 @@ class Goalkeeper(Role):
 
     def spot(self, sense: Sense) -> tuple[float, float]:
         info = self.info
-        return guard_point(sense.ball.x, sense.ball.y, info.pitch_length / 2, info.goal_width)
+        return guard_point(sense.ball.x, sense.ball.y, info.pitch_length / 2, info.goal_width, self.out_max())
+
+    def out_max(self) -> float:
+        """How far out this pitch lets the keeper come (`OUT_MAX`, inside the penalty area), m."""
+        info = self.info
+        return max(LINE, min(OUT_MAX, info.penalty_area_depth - info.robot_radius - 0.1))
 
     def clamp_mouth(self, y: float) -> float:
         half = self.info.goal_width / 2 - 0.2

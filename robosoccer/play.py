@@ -17,6 +17,7 @@ import strategies
 from robosoccer.command import STOP, Command
 from robosoccer.fault import Fault
 from robosoccer.game import Event
+from robosoccer.isolation.probe import probe
 from robosoccer.link_faults.faulty_link import FaultyLink
 from robosoccer.link_faults.stage import ENTRY_KIND
 from robosoccer.match import Match, command_fields
@@ -156,9 +157,13 @@ def run_match(
     else:
         check_target(RECORDS_DIR / f"{stem}.rsrec")  # the folder must be one (or be creatable)
     specs = {"cyan": cyan or config.cyan, "magenta": magenta or config.magenta}
-    for spec in specs.values():
-        strategies.resolve(spec)
     link_config = link or LinkConfig()
+    limits = link_config.isolation
+    for spec in specs.values():
+        if limits.isolates(spec):  # a stranger's module body runs in a probe process, not here
+            probe(spec, limits.memory_mib, limits.start)
+        else:
+            strategies.resolve(spec)
     if record is not None and link_config.isolation.log_dir == RECORDS_DIR:  # isolation: logs beside the record
         link_config = replace(link_config, isolation=replace(link_config.isolation, log_dir=Path(record).parent))
     match = Match(config, seed)

@@ -27,6 +27,8 @@ from pathlib import Path
 from typing import Any
 
 import strategies
+from robosoccer.isolation.limits import DEFAULT_MEMORY_MIB, DEFAULT_START_S, is_baseline
+from robosoccer.isolation.probe import probe
 from robosoccer.config import ConfigError, FieldValueError, bounded, check_ranges, load_toml, override
 from robosoccer.match_config import MatchConfig, load_match
 from robosoccer.record import MAX_SEED
@@ -124,7 +126,10 @@ def load_tournament(path: str | Path) -> tuple[TournamentSpec, MatchConfig]:
         raise ConfigError(f"key 'entrants' in {path}: a tournament needs 2 or more entrants, got {len(spec.entrants)}")
     for number, entrant in enumerate(spec.entrants):
         try:
-            strategies.resolve(entrant)
+            if is_baseline(entrant):
+                strategies.resolve(entrant)
+            else:  # a stranger's module body runs in a probe process, not in the tournament's
+                probe(entrant, DEFAULT_MEMORY_MIB, DEFAULT_START_S)
         except strategies.StrategyError as exc:
             raise ConfigError(f"key 'entrants[{number}]' in {path}: {exc}") from None
     beside = path.parent / spec.match

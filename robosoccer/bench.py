@@ -185,7 +185,9 @@ def isolation_rtfs(seconds: float, reps: int) -> tuple[list[float], list[float],
     per_robot: list[float] = []
     per_team: list[float] = []
     trusted: list[float] = []
-    modes = ((per_robot, {}), (per_team, {"per_team": True}), (trusted, {"trust": True}))
+    modes: tuple[tuple[list[float], dict[str, bool]], ...] = (
+        (per_robot, {}), (per_team, {"per_team": True}), (trusted, {"trust": True}),
+    )
     for _ in range(reps):
         for values, limits in modes:
             with tempfile.TemporaryDirectory() as tmp:
@@ -300,7 +302,8 @@ def bench(quick: bool = False, progress: Callable[[str], None] | None = None) ->
     note("real-time factor 5v5 with user strategies: isolated vs --trust")  # isolation's cost
     isolated, teamed, trusted = isolation_rtfs(seconds, max(2, reps - 2))
     figures["rtf_5v5_isolated"] = _figure(
-        "rtf_5v5_isolated", "× real time", isolated, "a worker per robot: 10 processes (shared memory), user-spec baselines"
+        "rtf_5v5_isolated", "× real time", isolated,
+        "a worker per robot: 10 processes (shared memory), user-spec baselines",
     )
     figures["rtf_5v5_isolated_per_team"] = _figure(
         "rtf_5v5_isolated_per_team", "× real time", teamed, "a worker per team (--worker-per team): 2 processes"

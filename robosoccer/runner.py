@@ -83,8 +83,7 @@ class InProcessPlayer:
         stats.decisions += 1
         stats.timed += 1
         stats.total += seconds
-        if seconds > stats.longest:
-            stats.longest = seconds
+        stats.longest = max(stats.longest, seconds)
         if seconds > self.budget:
             stats.overruns += 1
         return answer
@@ -154,7 +153,8 @@ class Runner:
                 slots.update({index: (workers[-1], slot) for slot, index in enumerate(members)})
             for index, (spec, label, log) in enumerate(zip(specs, labels, logs, strict=True)):
                 if index in slots:
-                    players.append(WorkerPlayer(spec, limits, label, log, *slots[index]))
+                    worker, slot = slots[index]
+                    players.append(WorkerPlayer(spec, limits, label, log, worker=worker, slot=slot))
                 else:
                     players.append(make_player(spec, limits, label, log))
         except BaseException:

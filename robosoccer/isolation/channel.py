@@ -175,6 +175,7 @@ class WorkerEnd:
         seq: int,
         status: int,
         fields: tuple[int, float, float, int, float] = (0, 0.0, 0.0, 0, 0.0),
+        *,
         kind: int = 0,
         detail: str = "",
         slot: int = 0,

@@ -325,7 +325,7 @@ class WorkerPlayer:
     slot ``slot`` of a team's."""
 
     def __init__(
-        self, spec: str, limits: Limits, label: str, log: Path | None, worker: Worker | None = None, slot: int = 0
+        self, spec: str, limits: Limits, label: str, log: Path | None, *, worker: Worker | None = None, slot: int = 0
     ) -> None:
         self.worker = worker if worker is not None else Worker(spec, limits, [label], log)
         self.slot = slot

@@ -16,10 +16,13 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import resource
 import signal
 import subprocess
 import sys
 
+import strategies
+from robosoccer.isolation.player import worker_environment
 from strategies import StrategyError
 
 _OK = b"ok"
@@ -29,8 +32,6 @@ _ERROR = b"error:"
 def probe(spec: str, memory_mib: int, budget: float) -> None:
     """`StrategyError` unless ``spec`` resolves in a fresh process within ``budget`` wall seconds
     and ``memory_mib`` MiB of address space."""
-    from robosoccer.isolation.player import worker_environment
-
     verdict_r, verdict_w = os.pipe()
     try:
         process = subprocess.Popen(
@@ -77,8 +78,6 @@ def _ending(status: int) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """The probe process (its arguments are set by `probe`, not by a person)."""
-    import resource
-
     parser = argparse.ArgumentParser(prog="robosoccer.isolation.probe")
     parser.add_argument("--fd", type=int, required=True, help="the verdict pipe's write end")
     parser.add_argument("--memory", type=int, default=0, help="address-space limit, bytes (0: none)")
@@ -86,14 +85,12 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.memory > 0:
         resource.setrlimit(resource.RLIMIT_AS, (args.memory, args.memory))
-    import strategies
-
     try:
         strategies.resolve(args.spec)
         verdict = _OK
     except StrategyError as exc:
         verdict = _ERROR + str(exc).encode("utf-8", "replace")
-    except BaseException as exc:  # noqa: BLE001 - e.g. MemoryError while the module loads: its verdict
+    except BaseException as exc:
         verdict = _ERROR + f"strategy '{args.spec}': loading it failed: {type(exc).__name__}".encode()
     with contextlib.suppress(OSError):
         os.write(args.fd, verdict)

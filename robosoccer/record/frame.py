@@ -30,6 +30,7 @@ its SHA-256) depend only on its content, not on the order a dict was built in.
 from __future__ import annotations
 
 import dataclasses
+import math
 import struct
 import zlib
 from collections.abc import Mapping
@@ -127,10 +128,10 @@ def _nan() -> _UnfitError:
     return _UnfitError("NaN cannot be recorded (it never equals itself, so replay could not verify it)", ValueError)
 
 
-def _plain(value: Any) -> Any:  # noqa: PLR0911, PLR0912 - one return per plain type reads as a table
+def _plain(value: Any) -> Any:  # noqa: PLR0911 - one return per plain type reads as a table
     kind = type(value)
     if kind is float:
-        if value != value:  # NaN, the one float unequal to itself
+        if math.isnan(value):
             raise _nan()
         return value
     if kind is str or kind is bool or value is None or kind is bytes:
@@ -140,10 +141,10 @@ def _plain(value: Any) -> Any:  # noqa: PLR0911, PLR0912 - one return per plain 
             raise _UnfitError(f"integer {value} does not fit msgpack's 64 bits", ValueError)
         return value
     if kind is list or kind is tuple or (kind is not dict and isinstance(value, list | tuple)):
-        items = []
+        items: list[Any] = []
         append = items.append
         for index, item in enumerate(value):
-            if type(item) is float and item == item:  # the common case (a record is mostly floats), inline
+            if type(item) is float and not math.isnan(item):  # the common case (a record is mostly floats), inline
                 append(item)
                 continue
             try:
@@ -155,17 +156,18 @@ def _plain(value: Any) -> Any:  # noqa: PLR0911, PLR0912 - one return per plain 
     if kind is dict or isinstance(value, Mapping):
         out: dict[str, Any] = {}
         for raw_key, item in value.items():
-            if type(raw_key) is not str:
-                if not isinstance(raw_key, str):
-                    raise _UnfitError(f"dict key {raw_key!r} is not a str", TypeError)
-                raw_key = str.__str__(raw_key)
-            if type(item) is float and item == item:
-                out[raw_key] = item
+            key = raw_key
+            if type(key) is not str:
+                if not isinstance(key, str):
+                    raise _UnfitError(f"dict key {key!r} is not a str", TypeError)
+                key = str.__str__(key)
+            if type(item) is float and not math.isnan(item):
+                out[key] = item
                 continue
             try:
-                out[raw_key] = _plain(item)
+                out[key] = _plain(item)
             except _UnfitError as exc:
-                exc.where.append(f".{raw_key}")
+                exc.where.append(f".{key}")
                 raise
         return out
     names = _FIELD_NAMES.get(kind)

@@ -27,9 +27,9 @@ from pathlib import Path
 from typing import Any
 
 import strategies
+from robosoccer.config import ConfigError, FieldValueError, bounded, check_ranges, load_toml, override
 from robosoccer.isolation.limits import DEFAULT_MEMORY_MIB, DEFAULT_START_S, is_baseline
 from robosoccer.isolation.probe import probe
-from robosoccer.config import ConfigError, FieldValueError, bounded, check_ranges, load_toml, override
 from robosoccer.match_config import MatchConfig, load_match
 from robosoccer.record import MAX_SEED
 

@@ -3,7 +3,8 @@
 Resolving a spec imports its module, and a module's body is the stranger's code too: it may
 raise, but it may also call ``os._exit``, loop for ever, segfault or eat memory. A spec that
 will run in workers is therefore checked by ``python -m robosoccer.isolation.probe SPEC`` with
-the workers' environment, memory limit and start budget (`Limits.start`): the probe imports it,
+the workers' environment and memory limit, and the start budget (`Limits.start`, at least
+`PROBE_MIN_S`): the probe imports it,
 checks the class (`strategies.resolve`), writes its verdict on a pipe of its own (so what the
 module prints, which goes to the simulator's stderr, cannot pass for a verdict) and ends.
 `probe` turns anything but "ok" into one `strategies.StrategyError` line, so ``play`` exits 2
@@ -25,13 +26,19 @@ import strategies
 from robosoccer.isolation.player import worker_environment
 from strategies import StrategyError
 
+PROBE_MIN_S = 15.0
+"""Least wall time a probe gets, s: it starts an interpreter and imports numpy and the project
+before the module, which on a loaded 2-core machine can take longer than a tight ``--start-budget``
+(the budget of a worker's ``__init__`` and ``reset``, which is judged after those imports)."""
+
 _OK = b"ok"
 _ERROR = b"error:"
 
 
 def probe(spec: str, memory_mib: int, budget: float) -> None:
     """`StrategyError` unless ``spec`` resolves in a fresh process within ``budget`` wall seconds
-    and ``memory_mib`` MiB of address space."""
+    (at least `PROBE_MIN_S`) and ``memory_mib`` MiB of address space."""
+    budget = max(budget, PROBE_MIN_S)
     verdict_r, verdict_w = os.pipe()
     try:
         process = subprocess.Popen(
@@ -49,7 +56,7 @@ def probe(spec: str, memory_mib: int, budget: float) -> None:
             process.kill()
             process.wait()
             raise StrategyError(
-                f"strategy '{spec}': loading it did not finish within {budget:g} s (the start budget)"
+                f"strategy '{spec}': loading it did not finish within {budget:g} s"
             ) from None
         verdict = _read_all(verdict_r)
     finally:

@@ -30,7 +30,7 @@ class Forward:
 '''
 BODIES = {
     "exits": ("import os\nos._exit(3)\n", "loading it ended its process (exit status 3)"),
-    "hangs": ("while True:\n    pass\n", "did not finish within 1 s (the start budget)"),
+    "hangs": ("while True:\n    pass\n", "loading it did not finish within 15 s"),
     "raises": ("raise RuntimeError('no')\n", "RuntimeError: no"),
 }
 

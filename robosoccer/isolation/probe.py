@@ -44,7 +44,7 @@ def probe(spec: str, memory_mib: int, budget: float) -> None:
         process = subprocess.Popen(
             [sys.executable, "-m", "robosoccer.isolation.probe", "--fd", str(verdict_w),
              "--memory", str(memory_mib << 20), spec],
-            stdin=subprocess.DEVNULL, stdout=sys.stderr.fileno(), pass_fds=(verdict_w,),
+            stdin=subprocess.DEVNULL, stdout=2, pass_fds=(verdict_w,),  # its prints: to our stderr (fd 2)
             env=worker_environment(), start_new_session=True,
         )
     finally:

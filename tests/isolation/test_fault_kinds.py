@@ -30,10 +30,16 @@ from robosoccer.verification import verify
 HERE = Path(__file__).resolve().parent
 DURATION = 3.0
 TRANSPORTS = {"local": ["--transport", "local"], "zenoh": [], "spawn": ["--spawn"]}
+START = ["--start-budget", "20", "--wait", "60"]
+"""The workers' start budget, s, and how long ``play`` waits for spawned controllers to join:
+these are the suite's first worker processes, and on a 2-core machine fresh from its install
+(numpy's files not yet in the page cache) a dozen of them importing at once took longer than the
+5 s default. A spawned controller joins only after its worker's reset, so the wait must outlast
+the start budget (HangReset and HangInit use all of it)."""
 MATCHES = {
     # name: (match file, cyan, magenta, flags)
-    "six": ("6v6.toml", "ByRobot", "ByRobot", ["--budget", "5"]),
-    "timed": ("2v2.toml", "HangInit", "ByRobotTimed", ["--budget", "0.2", "--start-budget", "1"]),
+    "six": ("6v6.toml", "ByRobot", "ByRobot", ["--budget", "5", *START]),
+    "timed": ("2v2.toml", "HangInit", "ByRobotTimed", ["--budget", "0.2", *START]),
 }
 KINDS: dict[str, tuple[str, str, int, str | None, int]] = {
     # strategy: (match, team, robot, expected fault kind, decision of the fault)

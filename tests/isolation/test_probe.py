@@ -41,9 +41,9 @@ def _module(folder: Path, name: str, body: str) -> Path:
     return path
 
 
-def _play(folder: Path, spec: str, *flags: str) -> subprocess.CompletedProcess[str]:
+def _play(folder: Path, spec: str, *flags: str, start: str = "60") -> subprocess.CompletedProcess[str]:
     argv = [sys.executable, "-m", "robosoccer", "play", "1v1", "--transport", "local", "--duration", "0.5",
-            "--cyan", spec, "--start-budget", "1", *flags]
+            "--cyan", spec, "--start-budget", start, *flags]
     return subprocess.run(argv, capture_output=True, text=True, cwd=folder, timeout=120, stdin=subprocess.DEVNULL)
 
 
@@ -51,7 +51,7 @@ def _play(folder: Path, spec: str, *flags: str) -> subprocess.CompletedProcess[s
 def test_a_module_that_fails_as_it_loads_is_one_line_and_exit_2(kind: str, tmp_path: Path) -> None:
     body, said = BODIES[kind]
     path = _module(tmp_path, kind, body)
-    done = _play(tmp_path, f"{path}:Forward")
+    done = _play(tmp_path, f"{path}:Forward", start="1")  # the probe takes at least 15 s
     assert done.returncode == 2, done.stderr
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and said in lines[0], done.stderr

@@ -30,7 +30,7 @@ def _play(folder: Path, name: str, match: str, cyan: str, magenta: str, *flags: 
     argv = [
         sys.executable, "-m", "robosoccer", "play", str(HERE / match), "--duration", "3", "--json", "--quiet",
         "--cyan", f"{FAULTY}:{cyan}", "--magenta", f"{FAULTY}:{magenta}", "--record", str(record),
-        "--transport", "local", *flags,
+        "--transport", "local", "--start-budget", "60", *flags,
     ]
     done = subprocess.run(argv, capture_output=True, text=True, timeout=300, cwd=folder, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stderr[-2000:]
@@ -43,7 +43,7 @@ def test_a_team_s_robots_share_one_worker(tmp_path: Path) -> None:
     match = Match(load_match(str(HERE / "2v2.toml")), 0)
     spec = f"{FAULTY}:Good"
     robots = match.robots
-    runner = Runner.of([spec] * len(robots), Limits(log_dir=tmp_path, per_team=True),
+    runner = Runner.of([spec] * len(robots), Limits(log_dir=tmp_path, per_team=True, start=60.0),
                        labels=[f"{r.team.value}/{r.number}" for r in robots],
                        logs=[tmp_path / f"{r.team.value}.log" for r in robots], teams=[r.team.value for r in robots])
     try:

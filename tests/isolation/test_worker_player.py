@@ -21,7 +21,7 @@ from robosoccer.runner import Runner
 
 
 def test_a_reply_is_believed_only_as_far_as_it_checks_out(tmp_path: Path) -> None:
-    player = WorkerPlayer("idle", Limits(), "cyan/0", tmp_path / "w.log")  # a real worker process
+    player = WorkerPlayer("idle", Limits(start=60.0), "cyan/0", tmp_path / "w.log")  # a real worker process
     worker = player.worker
     try:
         worker._seq = 2  # a decision, not the reset
@@ -41,7 +41,7 @@ def test_a_reply_is_believed_only_as_far_as_it_checks_out(tmp_path: Path) -> Non
 def test_a_worker_answers_through_the_runner_and_ends_with_it(tmp_path: Path) -> None:
     match = Match(load_match("1v1"), 0)
     spec = f"{Path(__file__).with_name('faulty.py')}:Good"
-    runner = Runner.of([spec, "chaser"], Limits(log_dir=tmp_path), labels=["cyan/0", "magenta/0"],
+    runner = Runner.of([spec, "chaser"], Limits(log_dir=tmp_path, start=60.0), labels=["cyan/0", "magenta/0"],
                        logs=[tmp_path / "c.log", None])
     try:
         assert runner.isolated == [True, False]

@@ -10,8 +10,8 @@ from pathlib import Path
 
 HERE = Path(__file__).parent
 SCRIPTED = HERE / "data" / "scripted.toml"
-"""Two 30 s halves of 3v3; seed 1 scores 2–0 (cyan) in about 5 wall seconds."""
-SCRIPTED_SEED = 1
+"""Two 30 s halves of 3v3; seed 3 scores 2–1 in a few wall seconds (team vs chaser)."""
+SCRIPTED_SEED = 3
 
 
 def excerpt_path() -> Path | None:

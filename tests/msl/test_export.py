@@ -146,17 +146,22 @@ def test_an_incomplete_record_is_refused(tmp_path: Path) -> None:
     assert not (tmp_path / "o.zip").exists()
 
 
-def test_the_exported_log_gives_the_records_goals_set_pieces_and_speeds(exported) -> None:
-    """A real log's statistics come from the same collector as a record's (`replay LOG.zip
-    --stats`): for our own match exported as an MSL log, what a log can carry agrees."""
+def _log_and_record_stats(exported) -> tuple[dict, dict, dict]:
+    """(the exported log's statistics by `replay LOG.zip --stats --json`, the record's own, facts)."""
     out, facts = exported
     done = subprocess.run(
         [sys.executable, "-m", "robosoccer", "replay", str(out), "--stats", "--json"],
         capture_output=True, text=True, check=False,
     )
     assert done.returncode == 0, done.stderr
-    from_log = json.loads(done.stdout)["stats"]
     recorded = next(e for e in read_record(facts["record"]).entries if e["k"] == "stats")["stats"]
+    return json.loads(done.stdout)["stats"], recorded, facts
+
+
+def test_the_exported_log_gives_the_records_goals_set_pieces_and_speeds(exported) -> None:
+    """A real log's statistics come from the same collector as a record's (`replay LOG.zip
+    --stats`): for our own match exported as an MSL log, what a log can carry agrees."""
+    from_log, recorded, facts = _log_and_record_stats(exported)
     for team in ("cyan", "magenta"):
         log_team, record_team = from_log["teams"][team], recorded["teams"][team]
         assert log_team["goals"] == record_team["goals"] == facts["score"][team]
@@ -171,12 +176,5 @@ def test_the_exported_log_gives_the_records_goals_set_pieces_and_speeds(exported
     strict=False,
 )
 def test_the_exported_log_gives_the_records_play_stretches(exported) -> None:
-    out, facts = exported
-    done = subprocess.run(
-        [sys.executable, "-m", "robosoccer", "replay", str(out), "--stats", "--json"],
-        capture_output=True, text=True, check=False,
-    )
-    assert done.returncode == 0, done.stderr
-    from_log = json.loads(done.stdout)["stats"]
-    recorded = next(e for e in read_record(facts["record"]).entries if e["k"] == "stats")["stats"]
+    from_log, recorded, _ = _log_and_record_stats(exported)
     assert from_log["play_stretches"]["count"] == recorded["play_stretches"]["count"]

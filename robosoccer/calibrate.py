@@ -6,11 +6,18 @@ the model: the numbers come from `RobotSpec` and the physics. Experiments that r
 execute them side by side in one batch (`robosoccer.drills.run_batch`).
 
 Paper references: §III.A (PID), §III.B.1–5 (states 0–4), §III.C (dribbling), Table 2.
+
+The battery: the paper gives no charge for its runs, so every experiment starts with the pack at
+the charge whose rest voltage is the motors' rated 24 V (`paper_conditions`); a full pack (25.2 V)
+turns state 2 about 5 % faster, a low one slower. The manufacturing spread (`SpreadSpec`) is on
+as in matches: each drill of a batch is another robot; ``ideal`` (``calibrate --ideal``) builds
+every robot exactly to the drawing.
 """
 
 from __future__ import annotations
 
 import math
+import dataclasses
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
@@ -22,7 +29,7 @@ from robosoccer.drills import Drill, DrillView, Step, Trajectory, run_batch
 from robosoccer.rates import RatesSpec
 from robosoccer.robot.spec import RobotSpec
 from robosoccer.simulation import RobotPlacement, Simulation
-from robosoccer.units import RAD_TO_DEG
+from robosoccer.units import RAD_TO_DEG, RPM_TO_RAD_S
 
 TABLE2_RIGHT_S = {30: 8.46, 60: 5.96, 90: 4.70, 120: 3.84, 150: 3.32, 180: 2.84}
 """Paper Table 2: average time of one full right (clockwise) rotation per heading, s."""
@@ -38,6 +45,10 @@ STATE3_AHEAD = (0.15, 0.30, 0.50, 1.00, 1.50, 2.00, 3.00)
 """Ball distances in front of the robot's front for the state 3 test, m (paper: 15–300 cm)."""
 STATE3_ASIDE = (0.05, 0.18)
 """Ball offsets to the side of the front's centre, m (paper: 5 and 18 cm)."""
+SPREAD_ROBOTS = 20
+"""Seeded robots whose left/right state 2 difference `left_right_spread` measures."""
+LEFT_RIGHT_HEADING = 30
+"""Heading of that test, deg: the paper's largest left/right difference (8.46 vs 8.24 s)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -65,15 +76,24 @@ def max_speed_and_stop(spec: RobotSpec, seed: int, runs: int = 5) -> list[Result
 
     Max speed: mean chassis speed over the last second at 350 rpm. Stop: time from the state 0
     command until every wheel's encoder has read 0 rpm (what the paper's Arduino measured); the
-    chassis, which may still slide, is reported beside it.
+    chassis, which may still slide, is reported beside it. Floor overshoot: the chassis's peak
+    speed while cruising over the commanded 3.2 m/s (350 rpm at the rim), less 1, mean of the
+    runs (each a robot of its own spread; the paper reports no overshoot); the worst run, the
+    wheels' peak true speed over their set point, and the same drill with the plain PID
+    (`PidSpec.feedforward` 0) are in its note.
     """
     cruise, stop = 5.0, 3.0
     drill = Drill((Step(Command(1, 0.0, 350.0), cruise), Step(Command(0), stop)))
     trajs = run_batch([drill] * runs, spec, seed)
-    speeds, wheel_stops, chassis_stops = [], [], []
+    plain_spec = dataclasses.replace(spec, pid=dataclasses.replace(spec.pid, feedforward=0.0))
+    plain = _floor_peaks(run_batch([drill], plain_spec, seed)[0], cruise, spec)
+    speeds, wheel_stops, chassis_stops, overshoots, wheel_peaks = [], [], [], [], []
     for traj in trajs:
         cruising = (traj.t > cruise - 1.0) & (traj.t <= cruise)
         speeds.append(float(np.mean(np.hypot(traj.velocity[cruising, 0], traj.velocity[cruising, 1]))))
+        chassis, wheel = _floor_peaks(traj, cruise, spec)
+        overshoots.append(chassis)
+        wheel_peaks.append(wheel)
         after = traj.t > cruise
         t_after = traj.t[after] - cruise
         stopped = traj.measured_rpm[after] == 0.0
@@ -86,8 +106,15 @@ def max_speed_and_stop(spec: RobotSpec, seed: int, runs: int = 5) -> list[Result
     ws = float(np.mean(wheel_stops))
     cs = float(np.mean(chassis_stops))
     g_bound = 3.2 / (0.577 * spec.wheel.friction_coefficient * 9.81)
+    overshoot = float(np.mean(overshoots))
     return [
         Result("max_speed", 3.2, v, "m/s", "±5 %", _ratio_ok(v, 3.2, 0.05)),
+        Result(
+            "floor_overshoot", 0.0, overshoot, "fraction", "< 0.02", overshoot < 0.02,
+            f"state 1 at 350 rpm on the floor under the ramp, mean of {runs} runs (worst "
+            f"{max(overshoots):+.1%}); wheels peak {max(wheel_peaks):+.1%} over their set point; the plain PID "
+            f"(no ramp feed-forward): chassis {plain[0]:+.1%}, wheels {plain[1]:+.1%}",
+        ),
         Result(
             "stop_time",
             0.26,
@@ -100,6 +127,17 @@ def max_speed_and_stop(spec: RobotSpec, seed: int, runs: int = 5) -> list[Result
             f"physics (needs μ ≈ 2.2; ≥ {g_bound:.2f} s at μ = {spec.wheel.friction_coefficient:g})",
         ),
     ]
+
+
+def _floor_peaks(traj: Trajectory, cruise: float, spec: RobotSpec) -> tuple[float, float]:
+    """While cruising in state 1 at 350 rpm heading 0: (chassis peak speed over the commanded
+    rim speed, largest true speed of the driven wheels A and B over their set point
+    350·cos 30° rpm), each less 1."""
+    cruising = traj.t <= cruise
+    speed = np.hypot(traj.velocity[cruising, 0], traj.velocity[cruising, 1])
+    commanded = 350.0 * RPM_TO_RAD_S * spec.wheel.radius
+    wheel = float(np.max(np.abs(traj.wheel_rpm[cruising, :2]))) / (350.0 * math.cos(math.pi / 6)) - 1.0
+    return float(np.max(speed)) / commanded - 1.0, wheel
 
 
 class _RunTo:
@@ -187,6 +225,45 @@ def state2_rotation(spec: RobotSpec, seed: int, runs: int = 5) -> list[Result]:
     drift = max(drifts) if drifts else math.inf
     results.append(Result("state2_pivot_drift", 0.0, drift, "m", "< 0.02 m", drift < 0.02, "largest over all runs"))
     return results
+
+
+def _turn_time(traj: Trajectory, start: float) -> float:
+    """Seconds from ``start`` until the facing has turned 360° from where it was then."""
+    after = traj.t > start
+    k0 = int(np.argmax(after))
+    base = traj.pose[max(k0 - 1, 0), 2]
+    done = np.abs(traj.pose[after, 2] - base) >= 2 * math.pi
+    return float(traj.t[after][np.argmax(done)] - start) if done.any() else math.inf
+
+
+def left_right_spread(spec: RobotSpec, seed: int, robots: int = SPREAD_ROBOTS) -> list[Result]:
+    """The paper's left/right difference of state 2 beside the manufacturing spread's (Table 2).
+
+    Each of ``robots`` seeded robots (one per drill, so one draw of `SpreadSpec` each) turns
+    once right and once left at heading 30, with a stop between; its difference is
+    |right − left| / mean. Reported: the root mean square over the robots, judged against the
+    paper's one robot (8.46 vs 8.24 s: 2.6 %) within ½×..2× (identical robots, ``--ideal``:
+    below 1 %, the per-step noise only).
+    """
+    h = float(LEFT_RIGHT_HEADING)
+    turn = 10.0
+    drill = Drill((Step(Command(2, h, 0.0), turn), Step(Command(0), 1.5), Step(Command(2, -h, 0.0), turn)))
+    trajs = run_batch([drill] * robots, spec, seed)
+    differences = []
+    for traj in trajs:
+        right, left = _turn_time(traj, 0.0), _turn_time(traj, turn + 1.5)
+        differences.append(abs(right - left) / (0.5 * (right + left)))
+    rms = float(np.sqrt(np.mean(np.square(differences))))
+    right_s, left_s = TABLE2_RIGHT_S[LEFT_RIGHT_HEADING], TABLE2_LEFT_S[LEFT_RIGHT_HEADING]
+    paper = abs(right_s - left_s) / (0.5 * (right_s + left_s))
+    spread = spec.spread.enabled and spec.noise.enabled
+    ok = paper / 2 <= rms <= paper * 2 if spread else rms < 0.01
+    tolerance = "½×..2× (spread on)" if spread else "< 0.01 (spread off)"
+    note = (
+        f"|right − left| / mean at {LEFT_RIGHT_HEADING}°, rms of {robots} seeded robots (median "
+        f"{np.median(differences):.3f}, largest {max(differences):.3f}); paper: one robot, {right_s} vs {left_s} s"
+    )
+    return [Result("state2_left_right_spread", paper, rms, "fraction", tolerance, ok, note)]
 
 
 # -- state 3: chase and catch -----------------------------------------------------------
@@ -393,6 +470,7 @@ EXPERIMENTS: tuple[Callable[[RobotSpec, int], list[Result]], ...] = (
     max_speed_and_stop,
     state1_errors,
     state2_rotation,
+    left_right_spread,
     state3_catch,
     state4_shift,
     dribble,
@@ -400,8 +478,17 @@ EXPERIMENTS: tuple[Callable[[RobotSpec, int], list[Result]], ...] = (
 )
 
 
-def calibrate(spec: RobotSpec | None = None, seed: int = 0) -> Iterator[Result]:
-    """Run every experiment; yields the rows of the table in order."""
-    spec = spec or RobotSpec()
+def paper_conditions(spec: RobotSpec, *, ideal: bool = False) -> RobotSpec:
+    """``spec`` as the experiments run it: the battery starting at the charge whose rest voltage
+    is the motors' rated voltage (the paper gives none; `BatterySpec.level_at`), and with
+    ``ideal`` no manufacturing spread."""
+    battery = dataclasses.replace(spec.battery, initial_level=spec.battery.level_at(spec.motor.rated_voltage))
+    spread = dataclasses.replace(spec.spread, enabled=spec.spread.enabled and not ideal)
+    return dataclasses.replace(spec, battery=battery, spread=spread)
+
+
+def calibrate(spec: RobotSpec | None = None, seed: int = 0, *, ideal: bool = False) -> Iterator[Result]:
+    """Run every experiment on ``spec`` under `paper_conditions`; yields the rows of the table in order."""
+    spec = paper_conditions(spec or RobotSpec(), ideal=ideal)
     for index, experiment in enumerate(EXPERIMENTS):
         yield from experiment(spec, seed + index)

@@ -12,7 +12,10 @@ and calls the compiled steps. Time advances in fixed phases:
             → write net forces → pymunk step
 
 All per-wheel arithmetic is on (n_robots, 3) arrays. Randomness comes only from the generator
-handed in; with `NoiseSpec.enabled` false nothing is drawn and runs repeat exactly.
+handed in, drawn at reset in this order: centres of mass, the manufacturing spread
+(`robosoccer.robot.spread`), wheel friction; then the per-period noise. With `NoiseSpec.enabled`
+false nothing is drawn and runs repeat exactly. Each robot carries a battery
+(`robosoccer.physics.battery`) that the physics step drains.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from numpy.typing import NDArray
 from robosoccer.ball import BallSpec
 from robosoccer.command import Command
 from robosoccer.physics import params as model_params
+from robosoccer.physics import battery as batteries
 from robosoccer.physics import traction, wheels
 from robosoccer.physics.decision import decision
 from robosoccer.physics.step import physics_step
@@ -35,6 +39,7 @@ from robosoccer.robot import encoder, handler
 from robosoccer.robot.kinematics import Kinematics
 from robosoccer.robot.motion_layer import MotionLayers
 from robosoccer.robot.spec import RobotSpec
+from robosoccer.robot.spread import Spread, draw
 from robosoccer.units import GRAVITY, RAD_S_TO_RPM
 
 Array = NDArray[np.float64]
@@ -104,29 +109,37 @@ class Simulation:
 
         m = spec.motor
         shape = (n, 3)
-        k = np.full(shape, m.back_emf_constant)
-        self.resistance = np.full(shape, m.resistance)
+        self.spread: Spread = draw(spec.spread, rng, n) if noisy and spec.spread.enabled else Spread.ideal(n)
+        """Each robot's manufacturing spread (`robosoccer.robot.spread`), as drawn at reset."""
+        spread = self.spread
+        k = m.back_emf_constant * spread.back_emf
+        self.resistance = m.resistance * spread.resistance
         mu = np.full(shape, spec.wheel.friction_coefficient)
         if noisy:
-            k *= 1.0 + rng.normal(0.0, noise.motor_sigma, size=shape)
-            self.resistance *= 1.0 + rng.normal(0.0, noise.motor_sigma, size=shape)
             mu *= np.clip(1.0 + rng.normal(0.0, noise.wheel_friction_sigma, size=shape), 0.5, 1.5)
         load = traction.wheel_loads(self.kinematics.positions, com, spec.mass * GRAVITY)
         friction_limit = mu * load
         if on_stand is not None:
             # A robot on a stand: wheels turn in the air, nothing touches the floor.
             friction_limit[np.asarray(on_stand, dtype=bool)] = 0.0
-        self.rolling_torque = spec.wheel.rolling_resistance * load * spec.wheel.radius
+        radius = spec.wheel.radius * spread.radius
+        self.rolling_torque = spec.wheel.rolling_resistance * load * radius
         self.com = com
+        theta = np.radians(np.asarray(spec.wheel.angles_deg, dtype=float) + spread.mounting_deg)
+        rho = spec.wheel.placement_radius
+        positions = np.stack([rho * np.cos(theta), rho * np.sin(theta)], axis=-1)
+        directions = np.stack([-np.sin(theta), np.cos(theta)], axis=-1)
+        per_rev = encoder.counts_per_rev(spec.encoder, m.gear_ratio)
         # The physics wheels (`robosoccer.physics.wheels.WHEEL` records); the named attributes
         # below are views of their fields.
         wheel = self._wheel = wheels.build(
-            positions=self.kinematics.positions, directions=self.kinematics.directions, com=com, back_emf=k,
-            resistance=self.resistance, coulomb=m.friction_torque + self.rolling_torque, friction=friction_limit,
-            load=load,
+            positions=positions, directions=directions, com=com, back_emf=k * (1.0 - spread.direction / 2),
+            back_emf_reverse=k * (1.0 + spread.direction / 2), resistance=self.resistance,
+            coulomb=m.friction_torque + self.rolling_torque, friction=friction_limit, load=load, radius=radius,
+            angle=spread.encoder_phase * (2.0 * np.pi / per_rev),
         )
         self.k: Array = wheel["back_emf"]
-        """Back-EMF (= torque) constants, V·s/rad, (n, 3)."""
+        """Back-EMF (= torque) constants turning forward, V·s/rad, (n, 3)."""
         self.load: Array = wheel["load"]
         """Normal load on each wheel, N, (n, 3)."""
         self.friction_limit: Array = wheel["friction"]
@@ -136,6 +149,15 @@ class Simulation:
         self.wheel_angle: Array = wheel["angle"]
         """Wheel angles since the start, rad, (n, 3)."""
         self._volts: Array = wheel["volts"]
+        self._duty: Array = wheel["duty"]
+        self.battery = batteries.build(spec.battery, n)
+        """Each robot's battery (`robosoccer.physics.battery.BATTERY` records, (n,))."""
+        self.battery_level: Array = self.battery["level"]
+        """State of charge, percent, (n,)."""
+        self.battery_volts: Array = self.battery["volts"]
+        """Terminal voltage of the last physics step, V, (n,)."""
+        self.battery_current: Array = self.battery["current"]
+        """Current the drivers drew in the last physics step, A, (n,)."""
 
         self.params = model_params.build(spec, self.ball_spec, self.rates)
         """The compiled model's constants, one record (`robosoccer.physics.params.MODEL`)."""
@@ -163,7 +185,7 @@ class Simulation:
         self.handler_on = layers.handler_on
         self.ir = layers.ir
         self.kicker = layers.kicker
-        self.per_rev = encoder.counts_per_rev(spec.encoder, m.gear_ratio)
+        self.per_rev = per_rev
         """Encoder counts per wheel revolution."""
 
         self.pose = np.zeros((n, 3))
@@ -173,7 +195,7 @@ class Simulation:
         self.ball_velocity = np.zeros((nb, 2))
         self._bodies = (
             self.pose, self.velocity, self.ball_position, self.ball_velocity, self.com, self.ball_of,
-            np.zeros((n, 2)), np.zeros(n), np.zeros((nb, 2)),
+            np.zeros((n, 2)), np.zeros(n), np.zeros((nb, 2)), self.battery,
         )
         self.steps = 0
         self._bulk: Bulk | None = None
@@ -209,6 +231,7 @@ class Simulation:
         self.world.place_robot(index, x, y, angle)
         self.omega[index] = 0.0
         self._volts[index] = 0.0
+        self._duty[index] = 0.0
         self.layers.rest(index)
         self._read()
 
@@ -219,12 +242,13 @@ class Simulation:
 
     def state_vector(self) -> Array:
         """Everything that evolves, flattened (for exact replay checks): robot poses and
-        velocities, wheel speeds and angles, PID state, set points, balls."""
+        velocities, wheel speeds and angles, PID state, set points, balls, batteries (charge,
+        voltage)."""
         return np.concatenate(
             [
                 self.pose.ravel(), self.velocity.ravel(), self.omega.ravel(), self.wheel_angle.ravel(),
                 self.layers.pid_pwm.ravel(), self.setpoint.ravel(), self.ball_position.ravel(),
-                self.ball_velocity.ravel(),
+                self.ball_velocity.ravel(), self.battery_level, self.battery_volts,
             ]
         )
 

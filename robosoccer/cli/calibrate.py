@@ -25,6 +25,9 @@ def add_parser(sub: Subparsers) -> None:
     add_json(cal)
     cal.add_argument("--robot", metavar="FILE.toml", help="RobotSpec overrides (unknown keys are errors)")
     cal.add_argument("--seed", type=types.seed, default=0, help="seed of the noise (default 0)")
+    cal.add_argument(
+        "--ideal", action="store_true", help="build every robot exactly to the drawing (no manufacturing spread)"
+    )
     cal.set_defaults(run=run)
 
 
@@ -35,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     spec = load_robot(args.robot)
     started = time.perf_counter()
     rows = []
-    for row in calibrate(spec, seed=args.seed):
+    for row in calibrate(spec, seed=args.seed, ideal=args.ideal):
         rows.append(row)
         if not args.json:
             if len(rows) == 1:
@@ -60,7 +63,10 @@ def run(args: argparse.Namespace) -> int:
             }
             for r in rows
         ]
-        json.dump({"experiments": experiments, "seed": args.seed, "wall_seconds": round(elapsed, 2)}, sys.stdout)
+        json.dump(
+            {"experiments": experiments, "seed": args.seed, "ideal": args.ideal, "wall_seconds": round(elapsed, 2)},
+            sys.stdout,
+        )
         sys.stdout.write("\n")
     else:
         print(f"\n{passed}/{len(rows)} experiments within tolerance ({elapsed:.1f} s)")

@@ -25,8 +25,8 @@ from robosoccer.ball import BallSpec
 from robosoccer.physics import motor, traction
 from robosoccer.rates import RatesSpec
 from robosoccer.robot import encoder
-from robosoccer.robot.spec import RobotSpec
-from robosoccer.units import GRAVITY
+from robosoccer.robot.spec import OCV_POINTS, RobotSpec
+from robosoccer.units import GRAVITY, RPM_TO_RAD_S
 
 _FLOATS = (
     # Motors and wheels (`robosoccer.physics.wheels`).
@@ -35,7 +35,6 @@ _FLOATS = (
     "inv_speed_scale",  # 1 / ω_c of the smoothed Coulomb friction, s/rad
     "roller_drag",  # sideways drag of the free rollers, fraction of the wheel's load
     "inv_roller_scale",  # 1 / sideways speed of full roller drag, s/m
-    "wheel_radius",  # m
     "wheel_inertia",  # kg·m²
     "slip_speed",  # v_s of the traction curve, m/s
     "physics_dt",  # s
@@ -61,8 +60,13 @@ _FLOATS = (
     "ki",  # PWM counts per rpm·s
     "kd",  # PWM counts per rpm
     "pwm_max",  # counts
-    "volts_per_pwm",  # V per PWM count
+    "ff_velocity",  # the ramp's feed-forward Kv, PWM counts per rpm
+    "ff_accel",  # the ramp's feed-forward Ka, PWM counts per rpm/s
     "pwm_sigma",  # PWM jitter of the motor driver, counts (0: off)
+    # Battery (`robosoccer.physics.battery`).
+    "battery_cells",  # cells in series
+    "battery_resistance",  # internal resistance, Ω
+    "percent_per_coulomb",  # state of charge per A·s drawn, % (100 / capacity in A·s)
     # Five-state controller, `robosoccer.robot.spec.MotionSpec` (`robosoccer.robot.controller`).
     "state2_heading_min_deg",
     "state2_heading_max_deg",
@@ -82,8 +86,29 @@ _INTS = (
     "noise_rows",  # rows of drawn noise per control period
 )
 
-MODEL = np.dtype([(name, np.float64) for name in _FLOATS] + [(name, np.int64) for name in _INTS])
-"""Record of every scalar constant of the compiled model (see the field comments above)."""
+_ARRAYS = (
+    ("cell_ocv", OCV_POINTS),  # one cell's open-circuit voltage at 0, 10, …, 100 % charge, V
+)
+
+MODEL = np.dtype(
+    [(name, np.float64) for name in _FLOATS]
+    + [(name, np.int64) for name in _INTS]
+    + [(name, np.float64, (size,)) for name, size in _ARRAYS]
+)
+"""Record of every constant of the compiled model (see the field comments above)."""
+
+
+def feedforward_gains(spec: RobotSpec) -> tuple[float, float]:
+    """The firmware's ramp feed-forward (Kv PWM/rpm, Ka PWM per rpm/s) for robots of ``spec``,
+    from its nominal figures (`PidSpec` gives the formulas), times `PidSpec.feedforward`."""
+    m, wheel = spec.motor, spec.wheel
+    k, resistance = m.back_emf_constant, m.resistance
+    pwm_per_volt = m.pwm_max / m.rated_voltage
+    load = spec.mass * wheel.radius**2 / 1.5 + wheel.inertia
+    scale = spec.pid.feedforward
+    kv = pwm_per_volt * k * RPM_TO_RAD_S
+    ka = pwm_per_volt * resistance / k * load * RPM_TO_RAD_S
+    return scale * kv, scale * ka
 
 
 def build(spec: RobotSpec, ball: BallSpec, rates: RatesSpec) -> NDArray[np.void]:
@@ -98,6 +123,8 @@ def build(spec: RobotSpec, ball: BallSpec, rates: RatesSpec) -> NDArray[np.void]
     pwm_rows = 1 if pwm_sigma > 0 else 0
     control_dt = 1.0 / rates.control_hz
     per_rev = encoder.counts_per_rev(spec.encoder, m.gear_ratio)
+    kv, ka = feedforward_gains(spec)
+    battery = spec.battery
     params = np.zeros(1, MODEL)
     values = {
         "current_limit": m.current_limit,
@@ -105,7 +132,6 @@ def build(spec: RobotSpec, ball: BallSpec, rates: RatesSpec) -> NDArray[np.void]
         "inv_speed_scale": 1.0 / motor.FRICTION_SPEED_SCALE,
         "roller_drag": wheel.roller_drag,
         "inv_roller_scale": 1.0 / traction.ROLLER_SPEED_SCALE,
-        "wheel_radius": wheel.radius,
         "wheel_inertia": wheel.inertia,
         "slip_speed": wheel.slip_speed,
         "physics_dt": 1.0 / rates.physics_hz,
@@ -128,7 +154,12 @@ def build(spec: RobotSpec, ball: BallSpec, rates: RatesSpec) -> NDArray[np.void]
         "ki": spec.pid.ki,
         "kd": spec.pid.kd,
         "pwm_max": m.pwm_max,
-        "volts_per_pwm": m.supply_voltage / m.pwm_max,
+        "ff_velocity": kv,
+        "ff_accel": ka,
+        "battery_cells": float(battery.cells),
+        "battery_resistance": battery.internal_resistance,
+        "percent_per_coulomb": 100.0 / (battery.capacity * 3600.0),
+        "cell_ocv": battery.cell_ocv,
         "pwm_sigma": pwm_sigma,
         "state2_heading_min_deg": mo.state2_heading_min_deg,
         "state2_heading_max_deg": mo.state2_heading_max_deg,
@@ -145,7 +176,7 @@ def build(spec: RobotSpec, ball: BallSpec, rates: RatesSpec) -> NDArray[np.void]
         "slip_row": pwm_rows,
         "noise_rows": pwm_rows + (rates.substeps if slip_sigma > 0 else 0),
     }
-    missing = set(_FLOATS + _INTS) - set(values)
+    missing = set(_FLOATS + _INTS + tuple(name for name, _ in _ARRAYS)) - set(values)
     if missing:
         raise ValueError(f"MODEL fields not set: {sorted(missing)}")
     for name, value in values.items():

@@ -1,6 +1,6 @@
 """One physics step's arithmetic for every robot and ball at once, compiled with numba.
 
-    read bodies → slip jitter → wheels (motors, traction, rollers) → ball rolling
+    read bodies → slip jitter → wheels (motors, traction, rollers) → batteries → ball rolling
     → handlers (motion layers) → net forces into pymunk's bulk force array
 
 No allocation: every output array is passed in. numba (a well-kept LLVM JIT for numpy code)
@@ -14,9 +14,10 @@ types a plain tuple as fast as separate arguments; a NamedTuple costs microsecon
   columns of x, angle, vx, ω in a state row, the columns of fx, torque in a row of ``records``,
   and the force array `Bulk.records` pymunk reads;
 - ``bodies`` = (pose, velocity, ball_position, ball_velocity, com, ball_of, robot_force,
-  robot_torque, ball_force): robot poses (n, 3: world m, rad) and velocities (n, 3: m/s,
-  rad/s), ball positions and velocities (nb, 2), each robot's body-frame COM (n, 2, m) and the
-  ball its handler acts on, and scratch for the summed forces (N) and torques (N·m).
+  robot_torque, ball_force, battery): robot poses (n, 3: world m, rad) and velocities (n, 3:
+  m/s, rad/s), ball positions and velocities (nb, 2), each robot's body-frame COM (n, 2, m) and
+  the ball its handler acts on, scratch for the summed forces (N) and torques (N·m), and each
+  robot's battery (`robosoccer.physics.battery.BATTERY` records).
 """
 
 from __future__ import annotations
@@ -25,13 +26,14 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
+from robosoccer.physics.battery import drain
 from robosoccer.physics.rolling import ball_rolling
 from robosoccer.physics.wheels import slip_jitter, wheels
 from robosoccer.robot.handler import pull
 
 Array = NDArray[np.float64]
 Bulk = tuple[Array, NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], Array]
-Bodies = tuple[Array, Array, Array, Array, Array, NDArray[np.int64], Array, Array, Array]
+Bodies = tuple[Array, Array, Array, Array, Array, NDArray[np.int64], Array, Array, Array, NDArray[np.void]]
 
 
 @numba.njit(cache=True)
@@ -78,11 +80,12 @@ def physics_step(
     p = params[0]
     read_bodies(bulk, bodies)
     _, rows, _, write_fields, records = bulk
-    pose, velocity, ball_position, ball_velocity, com, ball_of, robot_force, robot_torque, ball_force = bodies
+    pose, velocity, ball_position, ball_velocity, com, ball_of, robot_force, robot_torque, ball_force, battery = bodies
     jittered = p.slip_sigma > 0.0
     if jittered:
         slip_jitter(wheel, noise[period, noise_row], p.slip_sigma)
-    wheels(pose, velocity, wheel, p, jittered, robot_force, robot_torque)
+    wheels(pose, velocity, wheel, battery, p, jittered, robot_force, robot_torque)
+    drain(battery, p)
     ball_rolling(ball_velocity, p.ball_roll, p.ball_drag, ball_force)
     pull(pose, velocity, com, ball_position, ball_velocity, ball_of, robots, p, robot_force, robot_torque, ball_force)
     f, t = write_fields[0], write_fields[1]

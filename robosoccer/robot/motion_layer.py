@@ -46,6 +46,7 @@ WHEEL_LAYER = np.dtype(
         ("pid_pwm", np.float64),  # the PID's accumulated output, PWM counts
         ("pid_error", np.float64),  # its last error, rpm
         ("pid_integral", np.float64),  # its accumulated error, rpm·s
+        ("ramp_move", np.float64),  # the ramp's move of the set point last period, rpm (0: stepped)
         ("counts", np.float64),  # encoder counts seen so far
         ("measured_rpm", np.float64),  # the encoder's speed of the last period, rpm
         ("pwm", np.float64),  # the PWM the driver applies, counts (jitter included)
@@ -142,6 +143,7 @@ class MotionLayers:
         self.pid_pwm[index] = 0.0
         self.pid_error[index] = 0.0
         self.pid_integral[index] = 0.0
+        self.wheels["ramp_move"][index] = 0.0
         self.command_one(index, STOP)
 
     def control(self, wheel: NDArray[np.void], noise: Array, period: int) -> None:

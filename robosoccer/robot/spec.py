@@ -29,21 +29,24 @@ from robosoccer.units import RPM_TO_RAD_S
 class MotorSpec:
     """DC motor with planetary gearbox, referred to the gearbox output shaft (the wheel axle).
 
-    Fitted to the paper's motor (Table 1: 24 V, 500 rpm no load, 2.45 N·m, 4 A, 60 W). A linear
-    motor has back-EMF (= torque) constant ``k = V / ω₀`` = 0.458 N·m/A from the no-load speed,
-    and armature resistance ``R = V·k / T_stall``. Table 1's 2.45 N·m and 4 A are catalogue
-    *rated* (continuous) figures, not the stall point: k × 4 A = 1.8 N·m, and rated torque of
-    such gearmotors is ~30 % of stall, so the stall torque is taken as 8 N·m (R = 1.37 Ω,
-    17.5 A at stall, ~100 W peak output). The driver (an H-bridge of the BTS7960 class) limits
-    the current to ``current_limit``; 4 A is only the motor's continuous rating.
+    The motor is described by its own constants, fitted to the paper's motor (Table 1: 24 V,
+    500 rpm no load, 2.45 N·m, 4 A, 60 W) at the datasheet's ``rated_voltage``, and does not
+    change with the battery (`BatterySpec`, whose sagging voltage the driver switches). A linear
+    motor has back-EMF (= torque) constant ``k = V_rated / ω₀`` = 0.4584 N·m/A from the
+    no-load speed, and armature resistance ``R = V_rated·k / T_stall`` = 1.375 Ω. Table 1's
+    2.45 N·m and 4 A are catalogue *rated* (continuous) figures, not the stall point: k × 4 A =
+    1.8 N·m, and rated torque of such gearmotors is ~30 % of stall, so the stall torque is taken
+    as 8 N·m (17.5 A at stall, ~100 W peak output). The driver (an H-bridge of the BTS7960
+    class) limits the current to ``current_limit``; 4 A is only the motor's continuous rating.
     """
 
-    supply_voltage: float = bounded(24.0, 1.0, 100.0, "V")
-    """Battery voltage at full PWM, V."""
+    rated_voltage: float = bounded(24.0, 1.0, 100.0, "V")
+    """Voltage at which the datasheet's no-load speed and stall torque are given, V (Table 1).
+    Only the motor's constants come from it; the voltage on the motor is the battery's."""
     no_load_speed_rpm: float = bounded(500.0, 1.0, 100_000.0, "rpm")
-    """Output-shaft speed at full voltage and no load, rpm (Table 1)."""
+    """Output-shaft speed at ``rated_voltage`` and no load, rpm (Table 1)."""
     stall_torque: float = bounded(8.0, 0.0, 1000.0, "N·m", open_low=True)
-    """Output torque at full voltage and zero speed, N·m (rated 2.45 N·m ≈ 30 % of stall)."""
+    """Output torque at ``rated_voltage`` and zero speed, N·m (rated 2.45 N·m ≈ 30 % of stall)."""
     current_limit: float = bounded(20.0, 0.0, 1000.0, "A", open_low=True)
     """Driver current limit, A (magnitude); peaks, not the 4 A continuous rating."""
     friction_torque: float = bounded(0.05, 0.0, 100.0, "N·m")
@@ -60,13 +63,74 @@ class MotorSpec:
 
     @property
     def back_emf_constant(self) -> float:
-        """Output-referred back-EMF (= torque) constant k, V·s/rad = N·m/A."""
-        return self.supply_voltage / (self.no_load_speed_rpm * RPM_TO_RAD_S)
+        """Output-referred back-EMF (= torque) constant k = V_rated / ω₀, V·s/rad = N·m/A."""
+        return self.rated_voltage / (self.no_load_speed_rpm * RPM_TO_RAD_S)
 
     @property
     def resistance(self) -> float:
-        """Armature resistance R, Ω, from the stall point: T_stall = k·V/R."""
-        return self.back_emf_constant * self.supply_voltage / self.stall_torque
+        """Armature resistance R, Ω, from the datasheet's stall point: T_stall = k·V_rated/R."""
+        return self.back_emf_constant * self.rated_voltage / self.stall_torque
+
+
+OCV_POINTS = 11
+"""Points of `BatterySpec.cell_ocv`: every 10 % of charge from 0 to 100 %."""
+LIPO_CELL_OCV = (3.27, 3.69, 3.73, 3.77, 3.80, 3.84, 3.87, 3.95, 4.02, 4.11, 4.20)
+"""Open-circuit voltage of one LiPo cell at rest, V, at 0, 10, …, 100 % state of charge: the
+usual resting-voltage chart of RC LiPo packs (4.20 V full, 3.7 V nominal near 10 %, a steep
+knee below it)."""
+
+
+@dataclass(frozen=True, slots=True)
+class BatterySpec:
+    """The robot's battery: a source with a charge-dependent voltage and an internal resistance.
+
+    Default: a 6S LiPo of 5 Ah, the usual pack of a "24 V" robot: 25.2 V full, 22.2 V nominal,
+    19.6 V empty at rest. Terminal voltage (`robosoccer.physics.battery`):
+
+        V = cells · OCV(SoC) − I · R_int
+
+    with OCV interpolated linearly in ``cell_ocv`` and I the current the motor drivers draw
+    (the duty-weighted motor currents; regeneration is not stored, see docs/robot.md). The state
+    of charge falls by I·dt / capacity.
+    """
+
+    cells: int = bounded(6, 1, 30)
+    """Cells in series (6S: 22.2 V nominal)."""
+    cell_ocv: tuple[float, ...] = bounded(LIPO_CELL_OCV, 1.0, 5.0, "V")
+    """One cell's open-circuit voltage at 0, 10, …, 100 % charge (11 values, increasing), V."""
+    internal_resistance: float = bounded(0.08, 0.0, 10.0, "Ω")
+    """Internal resistance of the whole pack, Ω (a 5 Ah 6S pack of the 20–30 C class: 10–15 mΩ
+    per cell plus wiring, connectors and the drivers' MOSFETs)."""
+    capacity: float = bounded(5.0, 0.0, 1000.0, "Ah", open_low=True)
+    """Charge of a full pack, Ah."""
+    initial_level: float = bounded(100.0, 0.0, 100.0, "%")
+    """State of charge at the start of a match (or drill), percent."""
+
+    def __post_init__(self) -> None:
+        check_ranges(self)
+        require(len(self.cell_ocv) == OCV_POINTS, f"cell_ocv needs {OCV_POINTS} values (0, 10, …, 100 %)")
+        require(
+            all(a < b for a, b in zip(self.cell_ocv, self.cell_ocv[1:], strict=False)),
+            f"cell_ocv must increase with the charge, got {self.cell_ocv!r}",
+        )
+
+    def level_at(self, volts: float) -> float:
+        """The charge, percent, at which the pack rests at ``volts`` (clipped to 0–100 %)."""
+        per_cell = volts / self.cells
+        curve = self.cell_ocv
+        if per_cell <= curve[0]:
+            return 0.0
+        for k in range(OCV_POINTS - 1):
+            if per_cell <= curve[k + 1]:
+                return 100.0 * (k + (per_cell - curve[k]) / (curve[k + 1] - curve[k])) / (OCV_POINTS - 1)
+        return 100.0
+
+    def open_circuit_voltage(self, level: float) -> float:
+        """The pack's voltage at rest at ``level`` percent of charge, V."""
+        x = min(max(level, 0.0), 100.0) / 100.0 * (OCV_POINTS - 1)
+        k = min(int(x), OCV_POINTS - 2)
+        a, b = self.cell_ocv[k], self.cell_ocv[k + 1]
+        return self.cells * (a + (b - a) * (x - k))
 
 
 @dataclass(frozen=True, slots=True)
@@ -135,10 +199,21 @@ class EncoderSpec:
 class PidSpec:
     """Wheel speed PID of the first Arduino (paper §II.B, eq. 9; gains from §III.A).
 
-    Form: incremental, ``pwm += Kp·e + Ki·S·T + Kd·(e − e_prev)`` with e the speed error in rpm
-    and pwm clamped to ±pwm_max each period (`robosoccer.robot.pid`). The paper tuned Ki = 0;
+    Form: incremental, ``pwm += Kp·e + Ki·S·T + Kd·(e − e_prev) + F`` with e the speed error in
+    rpm and pwm clamped to ±pwm_max each period (`robosoccer.robot.pid`). The paper tuned Ki = 0;
     in the positional form a 0.05 PWM/rpm proportional term alone could not hold any speed
     (350 rpm needs ~180 PWM), so the firmware must accumulate its output, which this form does.
+
+    F is the set-point ramp's feed-forward (`robosoccer.robot.pid.feedforward`): Kv per rpm the
+    ramp moves the set point and Ka per rpm/s of its slope, with the firmware's figures of its
+    robot computed from the nominal spec (`robosoccer.physics.params.feedforward_gains`):
+
+        Kv = pwm_max · k / V_rated          (PWM that holds 1 rpm more against the back-EMF)
+        Ka = pwm_max · R / (k · V_rated) · J  (PWM whose current accelerates the load J by 1 rpm/s)
+
+    with J = m·r²/1.5 + J_wheel the chassis mass reflected to one wheel for a translation (three
+    wheels 120° apart share it isotropically). Without it the accumulated output lags the ramp and
+    overshoots when the ramp ends (+7 % on the floor at 350 rpm; docs/robot.md).
     """
 
     kp: float = bounded(0.05, 0.0, 100.0)
@@ -147,6 +222,9 @@ class PidSpec:
     """PWM counts per rpm·s of accumulated error, per period (0 in the paper)."""
     kd: float = bounded(0.01, 0.0, 100.0)
     """PWM counts per rpm of error change, per period."""
+    feedforward: float = bounded(1.0, 0.0, 2.0)
+    """Scale of the ramp's feed-forward F (1: the firmware's figures of this robot; 0: the plain
+    PID, which overshoots the ramp's end on the floor)."""
 
     def __post_init__(self) -> None:
         check_ranges(self)
@@ -255,21 +333,58 @@ class KickerSpec:
 class NoiseSpec:
     """Seeded randomness of the robot; ``enabled = false`` makes a run exactly repeatable.
 
-    Static draws happen once per robot at reset (manufacturing and carpet differences), dynamic
-    ones every physics step. Standard deviations are relative (fractions) unless in metres.
+    Static draws happen once per robot at reset (carpet and load differences), dynamic ones
+    every physics step. Standard deviations are relative (fractions) unless in metres. The
+    robots' manufacturing differences are `SpreadSpec`; ``enabled = false`` turns them off too.
     """
 
     enabled: bool = True
     wheel_friction_sigma: float = bounded(0.15, 0.0, 1.0)
     """Per-wheel spread of the friction coefficient (uneven carpet, roller wear)."""
-    motor_sigma: float = bounded(0.03, 0.0, 0.5)
-    """Per-motor spread of torque constant and resistance (catalogue tolerance ±5 %)."""
     com_offset_sigma: float = bounded(0.005, 0.0, 0.05, "m")
     """Spread of the centre of mass from the body centre, m per axis (paper: it is off centre)."""
     slip_sigma: float = bounded(0.05, 0.0, 1.0)
     """Per-step relative jitter of each wheel's friction limit (floor texture)."""
     pwm_sigma: float = bounded(0.5, 0.0, 255.0)
     """Per-period PWM jitter of the motor driver, PWM counts."""
+
+    def __post_init__(self) -> None:
+        check_ranges(self)
+
+
+@dataclass(frozen=True, slots=True)
+class SpreadSpec:
+    """Manufacturing spread: every robot built within the parts' tolerances, drawn once per robot.
+
+    Each quantity is drawn uniformly within ± its tolerance (a part "within tolerance" may be
+    anywhere in the band), per wheel, from the match's seeded generator, in a fixed order
+    (`robosoccer.robot.spread.draw`); the draws are in the record's header. The firmware does
+    not know them: its kinematics and encoder scale are the nominal ones. Off with
+    ``enabled = false`` (``calibrate --ideal``) or `NoiseSpec.enabled` false.
+    """
+
+    enabled: bool = True
+    motor_tolerance: float = bounded(0.05, 0.0, 0.5)
+    """Relative tolerance of each motor's back-EMF constant and, drawn apart, its resistance
+    (the catalogue's ±5 % on speed and current)."""
+    direction_tolerance: float = bounded(0.10, 0.0, 0.5)
+    """Tolerance of the relative difference a of the motors' back-EMF constant between their two
+    directions: k·(1 − a/2) turning forward, k·(1 + a/2) backward (brush timing: a brushed
+    motor's brushes sit a little advanced for one direction). One draw per robot, shared by its
+    three motors (one production lot, one brush timing), so it turns the robot faster one way
+    without pushing it sideways. No datasheet gives it for this motor, so it is fitted, and
+    stated as such: at state 2's ~1 V the turn rate moves only 0.45 % per % of k, and ±10 %
+    spreads 20 seeded robots' left/right difference around the paper's one robot (2.6 %;
+    `calibrate` shows both)."""
+    wheel_radius_tolerance: float = bounded(0.005, 0.0, 0.1)
+    """Relative tolerance of each wheel's rolling radius (±0.4 mm on a 175 mm omni wheel's
+    rollers and hub)."""
+    mounting_tolerance_deg: float = bounded(0.5, 0.0, 10.0, "deg")
+    """Tolerance of each wheel's mounting: its drive direction turned and its contact moved by
+    up to this angle about the body centre, deg."""
+    encoder_phase: bool = True
+    """Each encoder starts at a random phase within one count (where its first edge falls); its
+    counts per turn are exact (a pulse disc and a gear train have no tolerance on them)."""
 
     def __post_init__(self) -> None:
         check_ranges(self)
@@ -303,6 +418,8 @@ class RobotSpec:
     handler: HandlerSpec = field(default_factory=HandlerSpec)
     kicker: KickerSpec = field(default_factory=KickerSpec)
     noise: NoiseSpec = field(default_factory=NoiseSpec)
+    battery: BatterySpec = field(default_factory=BatterySpec)
+    spread: SpreadSpec = field(default_factory=SpreadSpec)
 
     def __post_init__(self) -> None:
         check_ranges(self)

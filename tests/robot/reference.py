@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robosoccer.command import Command
-from robosoccer.robot.spec import HandlerSpec, KickerSpec, MotionSpec, MotorSpec, PidSpec
+from robosoccer.robot.spec import BatterySpec, HandlerSpec, KickerSpec, MotionSpec, MotorSpec, PidSpec
 
 Array = NDArray[np.float64]
 
@@ -162,9 +162,28 @@ def pwm_jitter(pwm: Array, z: Array, sigma: float) -> Array:
     return pwm + sigma * z
 
 
-def volts(pwm: Array, spec: MotorSpec) -> Array:
-    """Average bridge voltage, V, for signed ``pwm`` counts (clipped to ±pwm_max)."""
-    return np.clip(pwm, -spec.pwm_max, spec.pwm_max) * (spec.supply_voltage / spec.pwm_max)
+def duty(pwm: Array, spec: MotorSpec) -> Array:
+    """Signed duty cycle of the bridge for ``pwm`` counts (clipped to ±pwm_max)."""
+    return np.clip(pwm, -spec.pwm_max, spec.pwm_max) / spec.pwm_max
+
+
+def volts(pwm: Array, spec: MotorSpec, supply: Array | float | None = None) -> Array:
+    """Average bridge voltage, V: the duty times the battery's ``supply`` voltage (default the
+    motor's rated voltage)."""
+    return duty(pwm, spec) * (spec.rated_voltage if supply is None else supply)
+
+
+def feedforward(move: Array, move_prev: Array, kv: float, ka: float, period: float) -> Array:
+    """The ramp's feed-forward, PWM: Kv·move + Ka·(move − move_prev)/T."""
+    return kv * move + ka * (move - move_prev) / period
+
+
+def battery_step(level: Array, current: Array, spec: BatterySpec, dt: float) -> tuple[Array, Array]:
+    """One physics step of a battery delivering ``current`` (A): the new charge (%) and terminal
+    voltage (V): SoC −= I·dt/capacity; V = cells·OCV(SoC) − I·R_int."""
+    new = np.maximum(0.0, level - current * dt * 100.0 / (spec.capacity * 3600.0))
+    ocv = spec.cells * np.interp(new, np.linspace(0.0, 100.0, len(spec.cell_ocv)), spec.cell_ocv)
+    return new, ocv - current * spec.internal_resistance
 
 
 def kicker_tick(recharge: Array, pause: Array, dt: float) -> tuple[Array, Array]:
@@ -195,17 +214,20 @@ def kick(
 # -- physics: motor, traction, rollers, slip jitter, ball rolling ------------------------------
 
 
-def motor_current(pwm: Array, omega: Array, k: Array, resistance: Array, spec: MotorSpec) -> Array:
-    """Armature current, A: clip((V − k·ω)/R, ±I_max)."""
-    return np.clip((volts(pwm, spec) - k * omega) / resistance, -spec.current_limit, spec.current_limit)
+def motor_current(
+    pwm: Array, omega: Array, k: Array, resistance: Array, spec: MotorSpec, supply: Array | float | None = None
+) -> Array:
+    """Armature current, A: clip((V − k·ω)/R, ±I_max), V = duty × ``supply``."""
+    return np.clip((volts(pwm, spec, supply) - k * omega) / resistance, -spec.current_limit, spec.current_limit)
 
 
 def motor_torque(
-    pwm: Array, omega: Array, k: Array, resistance: Array, spec: MotorSpec, extra_friction: Array | float = 0.0
+    pwm: Array, omega: Array, k: Array, resistance: Array, spec: MotorSpec, extra_friction: Array | float = 0.0,
+    supply: Array | float | None = None,
 ) -> Array:
     """Output torque, N·m: k·I − (T_c + extra)·tanh(ω/ω_c) − b·ω."""
     friction = (spec.friction_torque + extra_friction) * np.tanh(omega / FRICTION_SPEED_SCALE)
-    return k * motor_current(pwm, omega, k, resistance, spec) - friction - spec.viscous_friction * omega
+    return k * motor_current(pwm, omega, k, resistance, spec, supply) - friction - spec.viscous_friction * omega
 
 
 def drive_force(

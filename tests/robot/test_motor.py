@@ -19,7 +19,7 @@ def _torque(spec: MotorSpec, pwm: float, omega: float, k: float | None = None, r
     """The compiled motor (`robosoccer.physics.motor.torque`) behind the bridge at ``pwm``."""
     k = spec.back_emf_constant if k is None else k
     r = spec.resistance if r is None else r
-    volts = driver.volts(pwm, spec.pwm_max, spec.supply_voltage / spec.pwm_max)
+    volts = driver.duty(pwm, spec.pwm_max) * spec.rated_voltage
     return float(
         motor.torque(
             volts, omega, k, 1.0 / r, spec.current_limit, spec.friction_torque, spec.viscous_friction,
@@ -43,10 +43,10 @@ def _zero_torque_speed(spec: MotorSpec, pwm: float = FULL) -> float:
 
 def test_constants_follow_from_the_catalogue_figures() -> None:
     spec = MotorSpec()
-    k = spec.supply_voltage / (spec.no_load_speed_rpm * 2 * math.pi / 60)
+    k = spec.rated_voltage / (spec.no_load_speed_rpm * 2 * math.pi / 60)
     assert spec.back_emf_constant == pytest.approx(k, rel=1e-12)
     assert spec.back_emf_constant == pytest.approx(0.458, abs=1e-3)
-    assert spec.resistance == pytest.approx(k * spec.supply_voltage / spec.stall_torque, rel=1e-12)
+    assert spec.resistance == pytest.approx(k * spec.rated_voltage / spec.stall_torque, rel=1e-12)
 
 
 def test_full_pwm_zero_torque_speed_is_no_load_speed_less_friction() -> None:
@@ -54,7 +54,7 @@ def test_full_pwm_zero_torque_speed_is_no_load_speed_less_friction() -> None:
     k, r = spec.back_emf_constant, spec.resistance
     omega = _zero_torque_speed(spec)
     # Above the smoothing scale the Coulomb term is T_c: k(V − kω)/R = T_c + bω.
-    expected = (k * spec.supply_voltage / r - spec.friction_torque) / (k * k / r + spec.viscous_friction)
+    expected = (k * spec.rated_voltage / r - spec.friction_torque) / (k * k / r + spec.viscous_friction)
     assert omega == pytest.approx(expected, rel=1e-9)
     rpm = omega / RPM_TO_RAD_S
     assert rpm < spec.no_load_speed_rpm
@@ -69,13 +69,13 @@ def test_frictionless_motor_runs_exactly_at_no_load_speed() -> None:
 
 def test_full_pwm_at_rest_gives_stall_torque_not_current_limited() -> None:
     spec = MotorSpec()
-    stall_current = spec.supply_voltage / spec.resistance
+    stall_current = spec.rated_voltage / spec.resistance
     assert stall_current < spec.current_limit  # 17.5 A < 20 A: the limit does not bind
     # Coulomb friction is smoothed to zero at exactly ω = 0 (tanh), so the torque is the stall torque.
     assert _torque(spec, FULL, 0.0) == pytest.approx(spec.stall_torque, rel=1e-12)
     # Just above the smoothing scale the full friction is felt.
     k, r, omega = spec.back_emf_constant, spec.resistance, 3.0
-    expected = k * (spec.supply_voltage - k * omega) / r - spec.friction_torque - spec.viscous_friction * omega
+    expected = k * (spec.rated_voltage - k * omega) / r - spec.friction_torque - spec.viscous_friction * omega
     assert _torque(spec, FULL, omega) == pytest.approx(expected, abs=1e-4)
 
 

@@ -14,6 +14,7 @@ import reference
 
 from robosoccer.ball import BallSpec
 from robosoccer.command import STATE_HEADING_LIMITS_DEG, Command
+from robosoccer.physics import battery as batteries
 from robosoccer.physics import motor, params, rolling, traction
 from robosoccer.physics.wheels import WHEEL, slip_jitter, wheels
 from robosoccer.physics.wheels import build as build_wheels
@@ -124,7 +125,7 @@ def test_ramp_matches_the_reference() -> None:
 def test_pid_and_encoder_in_a_period_match_the_reference() -> None:
     rng = np.random.default_rng(5)
     n = 6
-    p = _params(QUIET, ramp_step=1e9)  # no ramp: compare the PID alone
+    p = _params(QUIET, ramp_step=1e9, ff_velocity=0.0, ff_accel=0.0)  # no ramp: compare the PID alone
     layers, wheel = _period_inputs(n, rng, p)
     per_rev = encoder.counts_per_rev(SPEC.encoder, SPEC.motor.gear_ratio)
     new_counts = reference.counts(wheel["angle"], per_rev)
@@ -136,7 +137,35 @@ def test_pid_and_encoder_in_a_period_match_the_reference() -> None:
     np.testing.assert_allclose(layers.measured_rpm, measured, rtol=1e-12)
     np.testing.assert_allclose(layers.pwm, expected, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(layers.pid_integral, state.integral, rtol=1e-12, atol=1e-12)
-    np.testing.assert_allclose(wheel["volts"], reference.volts(expected, SPEC.motor), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(wheel["duty"], reference.duty(expected, SPEC.motor), rtol=1e-12, atol=1e-12)
+
+
+def test_ramp_feedforward_in_a_period_matches_the_reference() -> None:
+    rng = np.random.default_rng(15)
+    n = 8
+    p = _params(QUIET)
+    layers, wheel = _period_inputs(n, rng, p)
+    layers.wheels["ramp_move"] = rng.uniform(-1.5, 1.5, (n, 3))
+    layers.bench[6:] = True  # stepped set points: nothing fed forward, the last move taken off
+    per_rev = encoder.counts_per_rev(SPEC.encoder, SPEC.motor.gear_ratio)
+    measured = reference.speed_rpm(reference.counts(wheel["angle"], per_rev) - layers.counts, per_rev, 1 / 150)
+    before, previous = layers.setpoint.copy(), layers.wheels["ramp_move"].copy()
+    step = float(p["ramp_step"][0])
+    kv, ka = params.feedforward_gains(QUIET)
+    assert (float(p["ff_velocity"][0]), float(p["ff_accel"][0])) == (kv, ka)
+    assert kv == pytest.approx(255 / 24 * QUIET.motor.back_emf_constant * np.pi / 30, rel=1e-12)
+    state = reference.PidState(layers.pid_pwm.copy(), layers.pid_error.copy(), layers.pid_integral.copy())
+    control_period(layers.wheels, layers.robots, wheel, np.zeros((1, 1, n, 3)), p, 0)
+    for i in range(n):
+        at_once = bool(layers.bench[i])
+        setpoint = reference.ramp(before[i], layers.target[i], step, at_once)
+        move = np.zeros(3) if at_once else setpoint - before[i]
+        one = reference.PidState(state.pwm[i].copy(), state.error[i].copy(), state.integral[i].copy())
+        plain = reference.pid_update(one, setpoint, measured[i], SPEC.pid, 1 / 150, 1e12)
+        want = np.clip(plain + reference.feedforward(move, previous[i], kv, ka, 1 / 150), -255.0, 255.0)
+        np.testing.assert_allclose(layers.pwm[i], want, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(layers.wheels["ramp_move"][i], move, rtol=1e-9, atol=1e-9)
+    assert pid.feedforward(2.0, 0.5, 0.5, 0.3, 0.01) == pytest.approx(0.5 * 2.0 + 0.3 * 1.5 / 0.01)
 
 
 def test_state0_stop_matches_the_reference() -> None:
@@ -177,8 +206,9 @@ def test_pwm_jitter_and_bridge_voltage_match_the_reference() -> None:
     control_period(quiet.wheels, quiet.robots, quiet_wheel, noise, quiet.params, 1)
     want = reference.pwm_jitter(quiet.pwm, noise[1, 0], SPEC.noise.pwm_sigma)
     np.testing.assert_array_equal(layers.pwm, want)
-    np.testing.assert_allclose(wheel["volts"], reference.volts(want, SPEC.motor), rtol=1e-12, atol=1e-12)
-    assert driver.volts(300.0, 255.0, 24.0 / 255.0) == 24.0
+    np.testing.assert_allclose(wheel["duty"], reference.duty(want, SPEC.motor), rtol=1e-12, atol=1e-12)
+    assert driver.duty(300.0, 255.0) == 1.0
+    assert driver.duty(-127.5, 255.0) == -0.5
 
 
 def test_kicker_timers_and_firing_match_the_reference() -> None:
@@ -248,6 +278,27 @@ def test_motor_torque_matches_the_reference() -> None:
         for v, w, kk, r, e in zip(volts, omega, k, resistance, extra, strict=True)
     ]
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
+    amps = [motor.current(v, w, kk, 1 / r, m.current_limit) for v, w, kk, r in zip(volts, omega, k, resistance, strict=True)]
+    np.testing.assert_allclose(amps, reference.motor_current(pwm, omega, k, resistance, m), rtol=1e-12, atol=1e-12)
+
+
+def test_battery_drain_matches_the_reference() -> None:
+    rng = np.random.default_rng(13)
+    n = 40
+    spec = dataclasses.replace(SPEC, battery=dataclasses.replace(SPEC.battery, capacity=0.01))  # drains visibly
+    p = _params(spec)
+    pack = batteries.build(spec.battery, n)
+    pack["level"] = np.concatenate([rng.uniform(0, 100, n - 3), [0.0, 100.0, 0.001]])
+    pack["current"] = rng.uniform(0, 60, n)
+    level, volts = reference.battery_step(pack["level"].copy(), pack["current"].copy(), spec.battery, 1 / 300)
+    batteries.drain(pack, p[0])
+    np.testing.assert_allclose(pack["level"], level, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(pack["volts"], volts, rtol=1e-12, atol=1e-12)
+    assert pack["level"].min() == 0.0
+    assert spec.battery.open_circuit_voltage(100.0) == pytest.approx(25.2)
+    assert spec.battery.open_circuit_voltage(0.0) == pytest.approx(6 * 3.27)
+    fresh = batteries.build(spec.battery, 2)
+    assert (fresh["level"] == 100.0).all() and fresh["volts"] == pytest.approx(25.2)
 
 
 def test_traction_and_roller_drag_match_the_reference() -> None:
@@ -286,15 +337,23 @@ def test_wheels_step_matches_the_reference_functions() -> None:
     pose = np.column_stack([rng.uniform(-5, 5, n), rng.uniform(-3, 3, n), rng.uniform(-np.pi, np.pi, n)])
     velocity = np.column_stack([rng.normal(0, 1.5, n), rng.normal(0, 1.5, n), rng.normal(0, 2, n)])
     omega = rng.normal(0, 20, size=(n, 3))
+    omega[0] = 0.0  # at rest: the direction the bridge drives picks the constant
     pwm = rng.uniform(-255, 255, size=(n, 3))
-    k = np.full((n, 3), spec.motor.back_emf_constant) * rng.uniform(0.95, 1.05, (n, 3))
+    k_forward = np.full((n, 3), spec.motor.back_emf_constant) * rng.uniform(0.95, 1.05, (n, 3))
+    k_backward = k_forward * rng.uniform(0.97, 1.03, (n, 3))
     resistance = np.full((n, 3), spec.motor.resistance) * rng.uniform(0.95, 1.05, (n, 3))
     load = rng.uniform(50, 90, size=(n, 3))
     limit = spec.wheel.friction_coefficient * load
-    rolling_torque = spec.wheel.rolling_resistance * load * spec.wheel.radius
+    radius = spec.wheel.radius * rng.uniform(0.99, 1.01, (n, 3))
+    rolling_torque = spec.wheel.rolling_resistance * load * radius
+    supply = rng.uniform(19.0, 25.2, n)
     dt = 1 / 300
 
-    torque_ref = reference.motor_torque(pwm, omega, k, resistance, spec.motor, rolling_torque)
+    forward = (omega > 0) | ((omega == 0) & (pwm >= 0))
+    k = np.where(forward, k_forward, k_backward)
+    torque_ref = reference.motor_torque(pwm, omega, k, resistance, spec.motor, rolling_torque, supply[:, None])
+    amps = reference.motor_current(pwm, omega, k, resistance, spec.motor, supply[:, None])
+    drawn = np.maximum(0.0, (reference.duty(pwm, spec.motor) * amps).sum(axis=1))
     c, s = np.cos(pose[:, 2])[:, None], np.sin(pose[:, 2])[:, None]
     bx = kin.positions[:, 0] - com[:, 0:1]
     by = kin.positions[:, 1] - com[:, 1:2]
@@ -305,19 +364,24 @@ def test_wheels_step_matches_the_reference_functions() -> None:
     vy = velocity[:, 1:2] + velocity[:, 2:3] * rx
     ground, lateral = vx * dx + vy * dy, vx * dy - vy * dx
     w = spec.wheel
-    f_ref = reference.drive_force(torque_ref, omega, ground, limit, w.radius, w.inertia, w.slip_speed, dt)
-    omega_ref = omega + (torque_ref - f_ref * w.radius) * dt / w.inertia
+    f_ref = reference.drive_force(torque_ref, omega, ground, limit, radius, w.inertia, w.slip_speed, dt)
+    omega_ref = omega + (torque_ref - f_ref * radius) * dt / w.inertia
     side = reference.roller_drag(lateral, load, w.roller_drag)
     fx, fy = f_ref * dx + side * dy, f_ref * dy - side * dx
 
     wheel = build_wheels(
-        positions=kin.positions, directions=kin.directions, com=com, back_emf=k, resistance=resistance,
-        coulomb=spec.motor.friction_torque + rolling_torque, friction=limit, load=load,
+        positions=kin.positions, directions=kin.directions, com=com, back_emf=k_forward, resistance=resistance,
+        coulomb=spec.motor.friction_torque + rolling_torque, friction=limit, load=load, radius=radius,
+        back_emf_reverse=k_backward,
     )
     wheel["omega"] = omega
-    wheel["volts"] = reference.volts(pwm, spec.motor)
+    wheel["duty"] = reference.duty(pwm, spec.motor)
+    pack = batteries.build(spec.battery, n)
+    pack["volts"] = supply
     force, torque = np.zeros((n, 2)), np.zeros(n)
-    wheels(pose, velocity, wheel, _params()[0], False, force, torque)
+    wheels(pose, velocity, wheel, pack, _params()[0], False, force, torque)
+    np.testing.assert_allclose(wheel["volts"], reference.volts(pwm, spec.motor, supply[:, None]), rtol=1e-12)
+    np.testing.assert_allclose(pack["current"], drawn, rtol=1e-10, atol=1e-12)
     np.testing.assert_allclose(wheel["omega"], omega_ref, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(wheel["angle"], omega_ref * dt, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(force[:, 0], fx.sum(axis=1), rtol=1e-10, atol=1e-10)

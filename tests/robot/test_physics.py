@@ -39,9 +39,16 @@ def _chassis_stop_time(spec: RobotSpec) -> float:
 
 
 def test_heavier_robot_accelerates_slower() -> None:
-    light, heavy = _speed_after(QUIET, 0.8), _speed_after(HEAVY, 0.8)
-    assert heavy < light
+    # The plain PID winds its output up from the error the ramp leaves: a heavier robot lags more.
+    plain = {"pid": dataclasses.replace(QUIET.pid, feedforward=0.0)}
+    light = _speed_after(dataclasses.replace(QUIET, **plain), 0.8)
+    heavy = _speed_after(dataclasses.replace(HEAVY, **plain), 0.8)
     assert light - heavy > 0.05  # a clear difference, m/s
+    # With the ramp's feed-forward (each firmware tuned for its own robot) both follow the ramp,
+    # the heavier one still a little behind.
+    light, heavy = _speed_after(QUIET, 0.8), _speed_after(HEAVY, 0.8)
+    assert 0.0 < light - heavy < 0.05
+    assert light == pytest.approx(0.8 * 200.0 * math.pi / 30 * QUIET.wheel.radius, rel=0.1)  # the ramp's speed
 
 
 def test_heavier_robot_takes_longer_to_stop() -> None:

@@ -23,7 +23,7 @@ class _Pid:
     def __call__(self, setpoint: float, measured: float) -> float:
         g = self.spec
         self.pwm, self.error, self.integral = pid.update(
-            setpoint, measured, self.pwm, self.error, self.integral, g.kp, g.ki, g.kd, self.period, self.pwm_max
+            setpoint, measured, self.pwm, self.error, self.integral, g.kp, g.ki, g.kd, self.period, self.pwm_max, 0.0
         )
         return self.pwm
 

@@ -41,7 +41,7 @@ from robosoccer.robot.spec import (
         lambda: MotionSpec(state3_heading_min_deg=90.0, state3_heading_max_deg=90.0),
         lambda: MotionSpec(state4_inner_ratio=1.0),
         lambda: MotionSpec(accel_limit_rpm_s=0.0),
-        lambda: MotorSpec(supply_voltage=0.0),
+        lambda: MotorSpec(rated_voltage=0.0),
         lambda: MotorSpec(current_limit=-1.0),
         lambda: MotorSpec(gear_ratio=0.5),
         lambda: WheelSpec(angles_deg=(0.0, 120.0)),  # type: ignore[arg-type]

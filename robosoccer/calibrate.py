@@ -129,6 +129,14 @@ def max_speed_and_stop(spec: RobotSpec, seed: int, runs: int = 5) -> list[Result
     ]
 
 
+def floor_overshoot_of(spec: RobotSpec, seed: int, runs: int = 5) -> float:
+    """The ``floor_overshoot`` row's figure alone: mean over ``runs`` robots of the chassis's
+    peak speed over the commanded 3.2 m/s in state 1 at 350 rpm on the floor, less 1."""
+    cruise = 3.0
+    trajs = run_batch([Drill((Step(Command(1, 0.0, 350.0), cruise),))] * runs, spec, seed)
+    return float(np.mean([_floor_peaks(traj, cruise, spec)[0] for traj in trajs]))
+
+
 def _floor_peaks(traj: Trajectory, cruise: float, spec: RobotSpec) -> tuple[float, float]:
     """While cruising in state 1 at 350 rpm heading 0: (chassis peak speed over the commanded
     rim speed, largest true speed of the driven wheels A and B over their set point

@@ -203,6 +203,7 @@ class Match:
                 has_ball=bool(sim.ir[i]),
                 command=command_fields(self.applied[i]),
                 wheel_rpm=(float(rpm[i, 0]), float(rpm[i, 1]), float(rpm[i, 2])),
+                battery_level=float(sim.battery_level[i]),
             )
             for i, r in enumerate(self.robots)
         )
@@ -234,6 +235,7 @@ class Match:
             (bx, by),
             attacks_positive_x=forward,
             referee=self._referee_views(forward[_CYAN]),
+            battery=sim.battery_level.tolist(),
         )
 
     @cached_property

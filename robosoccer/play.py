@@ -180,7 +180,10 @@ def run_match(
         with opened as writer:
             if on_record is not None:
                 on_record(writer)
-            writer.header(seed, config.to_dict(), strategies=specs, duration=duration, latency=link_config.latency)
+            writer.header(
+                seed, config.to_dict(), strategies=specs, duration=duration, latency=link_config.latency,
+                spread=match.sim.spread.to_record(),
+            )
             writer.state(world_state(match))
             if session is not None:
                 session.begin(match.state, writer)

@@ -12,14 +12,36 @@ from collections.abc import Mapping
 from typing import Any
 
 from robosoccer.command import Command
-from robosoccer.config import override
+from robosoccer.config import ConfigError, override
 from robosoccer.match import Match
 from robosoccer.match_config import MatchConfig
 
+RETIRED_KEYS = {
+    ("robot", "motor", "supply_voltage"): "the battery model (issue 18: the motor's constants are its own, "
+    "rated at robot.motor.rated_voltage, and robot.battery supplies the voltage)",
+    ("robot", "noise", "motor_sigma"): "the manufacturing spread (issue 18: robot.spread.motor_tolerance)",
+}
+"""Config keys of older records that this version has no meaning for, and what replaced them."""
+
+
+class RecordTooOldError(ConfigError):
+    """A record's header holds a key from before a model change (`RETIRED_KEYS`): this version
+    cannot re-simulate it. The message names the key and the change."""
+
 
 def config_from_header(header: Mapping[str, Any]) -> MatchConfig:
-    """Rebuild the `MatchConfig` a record's header stores (`ConfigError` if it is not one)."""
+    """Rebuild the `MatchConfig` a record's header stores (`ConfigError` if it is not one;
+    `RecordTooOldError` if it predates a model change this version cannot re-simulate)."""
     table = dict(header["config"])
+    for path, change in RETIRED_KEYS.items():
+        node: Any = table
+        for key in path:
+            node = node.get(key) if isinstance(node, Mapping) else None
+        if node is not None:
+            raise RecordTooOldError(
+                f"record header: key '{'.'.join(path)}' is from before {change}; this record predates it "
+                "and cannot be re-simulated by this version"
+            )
     return override(MatchConfig(), table, source="record header")
 
 

@@ -88,6 +88,9 @@ class Sense:
     mates: tuple[MateView, ...]
     opponents: tuple[OpponentView, ...]
     referee: RefereeView
+    battery_level: float = 100.0
+    """This robot's battery, percent of a full charge (0–100): what its firmware reads off the
+    pack (`robosoccer.physics.battery`; MSL's ``batteryLevel``)."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -152,6 +152,7 @@ class Perception:
         ball: tuple[float, float],
         attacks_positive_x: dict[str, bool],
         referee: dict[str, RefereeView],
+        battery: Sequence[float] | None = None,
     ) -> list[Sense]:
         """One `Sense` per robot (same order as ``robots``): `sense` with the truth as records."""
         return self.sense(
@@ -162,6 +163,7 @@ class Perception:
             ball,
             attacks_positive_x=attacks_positive_x,
             referee=referee,
+            battery=battery,
         )
 
     def sense(
@@ -174,19 +176,22 @@ class Perception:
         *,
         attacks_positive_x: dict[str, bool],
         referee: dict[str, RefereeView],
+        battery: Sequence[float] | None = None,
     ) -> list[Sense]:
         """One `Sense` per robot, in the order of ``ids``.
 
         ``t`` is the match time (s); ``ids`` each robot's (team name, number); ``poses`` each
         robot's world (x m, y m, angle rad), e.g. ``pose.tolist()``; ``has_ball`` its IR
         sensors; ``ball`` the ball's world (x, y), m; ``attacks_positive_x`` and ``referee``
-        per team name.
+        per team name; ``battery`` each robot's charge, percent (default: full). The firmware
+        reads its own pack, so the level is passed through without noise.
         """
         spec = self.spec
         roster = self._roster_for(ids)
         forwards = [attacks_positive_x[team] for team, _ in roster.ids]
+        levels = [100.0] * len(poses) if battery is None else battery
         if self.exact:
-            return self._sense_exact(t, roster, poses, has_ball, ball, forwards, attacks_positive_x, referee)
+            return self._sense_exact(t, roster, poses, has_ball, ball, forwards, attacks_positive_x, referee, levels)
         if self.everything_seen:
             ball_seen = [True] * len(poses)
             opponents_seen: list[tuple[int, ...]] = []
@@ -223,7 +228,9 @@ class Perception:
             me = mate_views[i]
             mates = roster.mates[i](mate_views)
             senses.append(
-                new_sense(t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, referee[team])
+                new_sense(
+                    t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, referee[team], levels[i]
+                )
             )
         return senses
 
@@ -239,6 +246,7 @@ class Perception:
         forwards: Sequence[bool],
         attacks_positive_x: dict[str, bool],
         referee: dict[str, RefereeView],
+        levels: Sequence[float],
     ) -> list[Sense]:
         """`sense` with ideal sight and no noise (`exact`): every robot sees the ball and every
         opponent, and every draw is 0. The arithmetic is `sense`'s with the zero terms dropped
@@ -263,7 +271,9 @@ class Perception:
             ball_view = new_ball_view(True, tx, ty, bearing, distance, 0.0)
             team, number = ids[i]
             mates, opponents, box = mates_of[i](mate_views), in_full_view[team], referee[team]
-            senses.append(new_sense(t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, box))
+            senses.append(
+                new_sense(t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, box, levels[i])
+            )
         return senses
 
     def _roster_for(self, ids: Sequence[tuple[str, int]]) -> _Roster:

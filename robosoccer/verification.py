@@ -104,6 +104,13 @@ def verify(path: str | Path) -> Verification:
             f"{path}: the header at byte 8 does not rebuild a match: {exc}",
             mismatch_offset=8,
         )
+    spread = record.header.get("spread")
+    if spread is not None and spread != match.sim.spread.to_record():
+        return Verification(
+            False, 0, 0, record.status,
+            f"{path}: the header at byte 8 stores a manufacturing spread the seed does not draw",
+            mismatch_offset=8,
+        )
     check = _Check(match)
     for offset, entry in zip(record.offsets, record.entries, strict=True):
         try:

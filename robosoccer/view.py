@@ -27,6 +27,8 @@ class RobotFrame:
     """Applied command: state, heading (deg), speed (rpm), handler (0/1), kick (0..1)."""
     wheel_rpm: tuple[float, float, float]
     """True wheel speeds A, B, C, rpm."""
+    battery_level: float | None = None
+    """Battery charge, percent (0–100); None where it is not known (an MSL log without it)."""
 
 
 @dataclass(frozen=True, slots=True)

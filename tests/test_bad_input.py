@@ -194,6 +194,13 @@ def test_random_robot_tomls_give_a_clear_error_or_a_robot_that_plays(table: dict
         ("[wheel]\nradius = 0.0\n", ("radius", "[0.01, 0.5] m")),
         ("[motion]\nwatchdog = 1e9\n", ("watchdog", "86400] s")),
         ("mass = 1" + "0" * 400 + "\n", ("mass", "too large")),
+        ("[battery]\ncapacity = 0.0\n", ("battery", "capacity", "(0, 1000] Ah")),
+        ("[battery]\ninternal_resistance = nan\n", ("battery", "internal_resistance", "[0, 10] Ω")),
+        ("[battery]\ncell_ocv = [4.2, 4.1]\n", ("battery", "cell_ocv", "11 values")),
+        ("[battery]\ncell_ocv = [3.3, 3.7, 3.7, 3.8, 3.8, 3.8, 3.9, 3.9, 4.0, 4.1, 4.2]\n", ("cell_ocv", "increase")),
+        ("[battery]\ninitial_level = 101.0\n", ("battery", "initial_level", "[0, 100] %")),
+        ("[spread]\nmounting_tolerance_deg = 45.0\n", ("spread", "mounting_tolerance_deg", "[0, 10] deg")),
+        ("[motor]\nsupply_voltage = 18.0\n", ("motor.supply_voltage", "unknown key", "rated_voltage")),
     ],
 )
 def test_robot_toml_values_are_rejected_with_key_file_and_range(text: str, words: tuple[str, ...], tmp_path: Path) -> None:

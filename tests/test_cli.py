@@ -20,6 +20,8 @@ STABLE_NAMES = {
     *(f"state2_rotation_right_{h}" for h in H),
     *(f"state2_rotation_left_{h}" for h in H),
     "state2_pivot_drift",
+    "state2_left_right_spread",
+    "floor_overshoot",
     "state3_catch_rate",
     "state3_catch_close_wide",
     "state4_ball_shift",

@@ -8,8 +8,9 @@ line naming the byte offset and what was read. ``--png OUT --at T``, ``--gif``, 
 own, or for a record from before them, re-simulated), as JSON with ``--json``; each output is
 written under a temporary name beside OUT and renamed onto it, and OUT must be a regular file or
 a new name (never a directory, device or FIFO). Without any of them, ``--png`` without ``--at``,
-a RECORD that is missing, a directory or not a record, or a refused OUT: one line on stderr and
-exit 2.
+a RECORD that is missing, a directory or not a record, a record from before a model change this
+version cannot re-simulate (its header names ``robot.motor.supply_voltage``: before the battery
+model), or a refused OUT: one line on stderr and exit 2.
 """
 
 from __future__ import annotations
@@ -80,6 +81,23 @@ def replacing(out: str) -> Iterator[str]:
             os.unlink(part)
 
 
+def _too_old(path: str) -> str | None:
+    """Why the record at ``path`` predates this version's model (`RecordTooOldError`), or None
+    (also for a file that is no record: the other checks report that)."""
+    from robosoccer.record import read_record
+    from robosoccer.resimulation import RecordTooOldError, config_from_header
+
+    try:
+        header = read_record(path).header
+        if header is not None:
+            config_from_header(header)
+    except RecordTooOldError as exc:
+        return str(exc)
+    except (RecordError, OSError, ValueError, KeyError, TypeError):  # reported by the path that meets it
+        return None
+    return None
+
+
 def run(args: argparse.Namespace) -> int:
     """Verify and/or render the record; 0 unless verification failed (1) or the input was unusable (2)."""
     from robosoccer.record import read_record
@@ -90,6 +108,10 @@ def run(args: argparse.Namespace) -> int:
 
         return run_log(args, replacing)
     outputs = [args.png, args.gif, args.mp4, args.html]
+    too_old = _too_old(args.record)
+    if too_old is not None:
+        print(f"robosoccer replay: {args.record}: {too_old}", file=sys.stderr)
+        return 2
     if not args.verify and not args.stats and not any(outputs):
         print(
             "robosoccer replay: give --verify, --stats, --png OUT --at T, --gif OUT, --mp4 OUT or --html OUT",

@@ -152,6 +152,8 @@ class SenseMessage(_Message, frozen=True, tag="sense"):
     mates: tuple[MateWire, ...]
     opponents: tuple[OpponentWire, ...]
     referee: RefereeWire
+    battery_level: float
+    """The robot's battery, percent of a full charge, 0–100."""
 
     def sense(self) -> Sense:
         b, r = self.ball, self.referee
@@ -168,6 +170,7 @@ class SenseMessage(_Message, frozen=True, tag="sense"):
             referee=RefereeView(
                 r.mode, r.own_score, r.opponent_score, r.clock, r.half, r.restart, r.restart_spot, r.stopped
             ),
+            battery_level=self.battery_level,
         )
 
 
@@ -291,6 +294,7 @@ def sense_message(match_id: str, team: str, tick: int, sense: Sense) -> SenseMes
         tuple(MateWire(m.number, m.x, m.y, m.heading, m.has_ball) for m in sense.mates),
         tuple(OpponentWire(o.x, o.y) for o in sense.opponents),
         RefereeWire(r.mode, r.own_score, r.opponent_score, r.clock, r.half, r.restart, r.restart_spot, r.stopped),
+        sense.battery_level,
     )
 
 
@@ -407,6 +411,8 @@ def _check(message: Message) -> None:
         _check_int("tick", message.tick, 0, MAX_SEQ)
         if message.ball.age is not None and message.ball.age < 0:
             _fail(OUT_OF_RANGE, "ball.age must be >= 0 or null")
+        if not 0.0 <= message.battery_level <= 100.0:
+            _fail(OUT_OF_RANGE, "battery_level must be in [0, 100] percent")
     elif isinstance(message, InfoMessage):
         _check_address(message.match, message.team, message.robot)
         if message.clock not in CLOCKS:

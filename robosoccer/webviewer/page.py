@@ -71,6 +71,7 @@ def _robot_row(robot: RobotFrame) -> list[Any]:
         _mm(robot.x), _mm(robot.y), _round(robot.angle, 1000.0), int(robot.state), int(bool(robot.has_ball)),
         _fixed(cmd[0], 0), _fixed(cmd[1], 1), _fixed(cmd[2], 1), _fixed(cmd[3], 0), _fixed(cmd[4], 2),
         *(_fixed(w, 1) for w in robot.wheel_rpm),
+        None if robot.battery_level is None else _fixed(robot.battery_level, 1),
     ]
 
 

@@ -242,7 +242,7 @@
       team, number,
       x: mm(row[0]), y: mm(row[1]), angle: row[2] === null ? 0 : row[2] / 1000,
       state: row[3], hasBall: row[4] === 1,
-      command: row.slice(5, 10), wheels: row.slice(10, 13),
+      command: row.slice(5, 10), wheels: row.slice(10, 13), battery: row.length > 13 ? row[13] : null,
     };
   }
 
@@ -365,6 +365,7 @@
         + fmt(c[2], 1) + " rpm, handler " + (c[3] ? "on" : "off") + ", kick " + fmt(c[4], 2));
       row(table, "Wheels (rpm)", "A " + fmt(r.wheels[0], 1) + " \u00b7 B " + fmt(r.wheels[1], 1)
         + " \u00b7 C " + fmt(r.wheels[2], 1));
+      if (r.battery !== null && r.battery !== undefined) row(table, "Battery", fmt(r.battery, 1) + " %");
     }
     detail.append(table);
   }

@@ -65,7 +65,7 @@ def test_referee_view_and_sense() -> None:
     _same(fast.new_referee_view(*box), RefereeView(*box))
     ball = BallView(True, 1.0, 2.0, 0.1, 2.2, 0.0)
     values = (1.0, 2, -0.0, 1.5, 0.25, True, ball, (MateView(1, 0.0, 0.0, 0.0, False),), (OpponentView(1.0, 1.0),),
-              RefereeView(*box))
+              RefereeView(*box), 61.5)
     _same(fast.new_sense(*values), Sense(*values))
 
 

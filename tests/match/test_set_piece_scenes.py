@@ -28,7 +28,10 @@ FREE_KICK = GameState(mode=PlayMode.FREE_KICK, next_mode=None, restart_team=CYAN
 
 
 def _config(**events: str) -> MatchConfig:
-    return override(load_match("1v1"), {"rules": {"events": events}}) if events else load_match("1v1")
+    """The 1v1 match with robots built exactly to the drawing: these scripted scenes test the
+    referee, and a manufacturing spread (issue 18) can steer the chasing robot past the ball."""
+    ideal = override(load_match("1v1"), {"robot": {"spread": {"enabled": False}}})
+    return override(ideal, {"rules": {"events": events}}) if events else ideal
 
 
 def _free_kick(config: MatchConfig) -> Match:
@@ -80,7 +83,9 @@ def test_the_free_kick_taker_touching_again_before_anyone_else_is_a_foul(verdict
     kinds = [e.kind for e in match.events if e.kind not in ("touch",)]
     assert kinds[:1] == ["restart_taken"], kinds
     if verdict == "ignore":
-        assert EventKind.DOUBLE_TOUCH not in kinds and match.state.mode is PlayMode.PLAY
+        # Play goes on: the taker keeps the ball (or runs it into the goal, which ends the chase).
+        assert EventKind.DOUBLE_TOUCH not in kinds
+        assert match.state.mode is PlayMode.PLAY or kinds[1:2] == [EventKind.GOAL], kinds
         return
     (foul,) = [e for e in match.events if e.kind == EventKind.DOUBLE_TOUCH]
     assert (foul.team, foul.robot) == (CYAN, 0)

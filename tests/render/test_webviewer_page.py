@@ -52,7 +52,7 @@ def test_payload_is_compact_integers_in_mm_mrad_ms() -> None:
     first = frames["robots"][0][0]
     r = views[0].robots[0]
     assert first[:5] == [round(r.x * 1000), round(r.y * 1000), round(r.angle * 1000), r.state, 0]
-    assert first[5:] == [1, 30, 250, 0, 0, 121, -80.5, 33.2]
+    assert first[5:] == [1, 30, 250, 0, 0, 121, -80.5, 33.2, None]  # battery unknown in this scene
     assert frames["ball"][0] == [-2000, 1000]
     assert data["strings"][frames["mode"][0]] == "play"
     assert data["pitch"]["length"] == 18000 and data["pitch"]["line_width"] == 125

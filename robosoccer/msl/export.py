@@ -181,6 +181,7 @@ def export_msl(
                         robot_radius=config.robot.radius,
                         intentions=team_intentions,
                         team_intention=next(iter(team_intentions.values()), ""),
+                        battery=match.sim.battery_level.tolist(),
                     )
                     arrays[team].add(_entry(names[team], start_ms, match.time, worldstate))
             for array in arrays.values():

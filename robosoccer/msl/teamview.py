@@ -10,9 +10,10 @@ Contents (the schema's fields, `robosoccer.msl.worldstate`): every robot of the 
 [vx, vy, ω], ``ballEngaged`` (the handler's IR sensors), ``intention`` when the strategy has
 one; the ball with confidence 1; the opponents as ``obstacles`` (radius = footprint radius,
 confidence 1). These are the simulator's true values, not a perception: the export shows what
-happened, not what a robot believed. ``batteryLevel`` is left out: the simulated robot has no
-battery model, and the schema makes the field optional (a made-up level would be misread as
-measured). ``targetPose`` is left out too: the strategies send motion commands, not targets.
+happened, not what a robot believed. ``batteryLevel`` is each robot's simulated charge in
+percent (`robosoccer.physics.battery`, one decimal), when the caller passes it (left out
+otherwise: a made-up level would be misread as measured). ``targetPose`` is left out: the
+strategies send motion commands, not targets.
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ def team_worldstate(
     robot_radius: float,
     intentions: Mapping[tuple[str, int], str] | None = None,
     team_intention: str = "",
+    battery: Sequence[float] | None = None,
 ) -> dict[str, Any]:
     """The worldstate of ``team`` (see the module docstring). ``robots`` is (team, number) per
     row of ``pose`` (world x, y, θ), ``velocity`` (world vx, vy, ω) and ``engaged``; ``ball`` is
@@ -62,6 +64,8 @@ def team_worldstate(
             "velocity": [_r(vx), _r(vy), _r(velocity[index][2])],
             "ballEngaged": 1 if engaged[index] else 0,
         }
+        if battery is not None:
+            robot["batteryLevel"] = round(float(battery[index]), 1)
         if intentions and (colour, number) in intentions:
             robot["intention"] = intentions[(colour, number)]
         own.append(robot)

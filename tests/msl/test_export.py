@@ -75,7 +75,7 @@ def test_every_entry_has_the_schemas_required_keys_and_types(exported) -> None:
                 assert isinstance(worldstate[key], kind)
             assert len(worldstate["robots"]) == 3 and len(worldstate["obstacles"]) == 3
             for robot in worldstate["robots"]:
-                assert "batteryLevel" not in robot  # no battery model: unknown, so left out
+                assert 0.0 <= robot["batteryLevel"] <= 100.0  # the simulated pack (issue 18), percent
                 assert robot["id"] in (1, 2, 3) and robot["ballEngaged"] in (0, 1)
 
 

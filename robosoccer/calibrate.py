@@ -16,8 +16,8 @@ every robot exactly to the drawing.
 
 from __future__ import annotations
 
-import math
 import dataclasses
+import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 

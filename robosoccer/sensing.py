@@ -152,6 +152,7 @@ class Perception:
         ball: tuple[float, float],
         attacks_positive_x: dict[str, bool],
         referee: dict[str, RefereeView],
+        *,
         battery: Sequence[float] | None = None,
     ) -> list[Sense]:
         """One `Sense` per robot (same order as ``robots``): `sense` with the truth as records."""
@@ -227,10 +228,9 @@ class Perception:
                 opponents = self._opponents(poses, opponents_seen[i], forward, draws)
             me = mate_views[i]
             mates = roster.mates[i](mate_views)
+            box, level = referee[team], levels[i]
             senses.append(
-                new_sense(
-                    t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, referee[team], levels[i]
-                )
+                new_sense(t, number, me.x, me.y, me.heading, me.has_ball, ball_view, mates, opponents, box, level)
             )
         return senses
 

@@ -28,8 +28,8 @@ from numpy.typing import NDArray
 
 from robosoccer.ball import BallSpec
 from robosoccer.command import Command
-from robosoccer.physics import params as model_params
 from robosoccer.physics import battery as batteries
+from robosoccer.physics import params as model_params
 from robosoccer.physics import traction, wheels
 from robosoccer.physics.decision import decision
 from robosoccer.physics.step import physics_step

@@ -85,6 +85,14 @@ class _MismatchError(Exception):
     """An entry differs from the re-simulation; the message says how."""
 
 
+def _check_spread(header: Mapping[str, Any], match: Match) -> None:
+    """`ValueError` unless the header's manufacturing spread (if it has one; records from before
+    issue 18 have none) is the one the re-simulation draws from the seed."""
+    spread = header.get("spread")
+    if spread is not None and spread != match.sim.spread.to_record():
+        raise ValueError("its manufacturing spread ('spread') is not the one the seed draws")
+
+
 def verify(path: str | Path) -> Verification:
     """Re-simulate the record at ``path`` and compare every entry it stores (see module).
 
@@ -95,6 +103,7 @@ def verify(path: str | Path) -> Verification:
         return Verification(False, 0, None, record.status, record.message, damage_offset=record.damage_offset)
     try:
         match = match_from_header(record.header)
+        _check_spread(record.header, match)
     except (ValueError, TypeError, KeyError) as exc:
         return Verification(
             False,
@@ -102,13 +111,6 @@ def verify(path: str | Path) -> Verification:
             0,
             record.status,
             f"{path}: the header at byte 8 does not rebuild a match: {exc}",
-            mismatch_offset=8,
-        )
-    spread = record.header.get("spread")
-    if spread is not None and spread != match.sim.spread.to_record():
-        return Verification(
-            False, 0, 0, record.status,
-            f"{path}: the header at byte 8 stores a manufacturing spread the seed does not draw",
             mismatch_offset=8,
         )
     check = _Check(match)

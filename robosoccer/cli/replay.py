@@ -81,9 +81,9 @@ def replacing(out: str) -> Iterator[str]:
             os.unlink(part)
 
 
-def _too_old(path: str) -> str | None:
-    """Why the record at ``path`` predates this version's model (`RecordTooOldError`), or None
-    (also for a file that is no record: the other checks report that)."""
+def _refuse_too_old(path: str) -> None:
+    """Raise `RecordTooOldError` (one line, exit 2) if the record at ``path`` predates this
+    version's model; anything else wrong with it is left to the path that meets it."""
     from robosoccer.record import read_record
     from robosoccer.resimulation import RecordTooOldError, config_from_header
 
@@ -92,10 +92,9 @@ def _too_old(path: str) -> str | None:
         if header is not None:
             config_from_header(header)
     except RecordTooOldError as exc:
-        return str(exc)
+        raise RecordTooOldError(f"{path}: {exc}") from None
     except (RecordError, OSError, ValueError, KeyError, TypeError):  # reported by the path that meets it
-        return None
-    return None
+        return
 
 
 def run(args: argparse.Namespace) -> int:
@@ -108,10 +107,7 @@ def run(args: argparse.Namespace) -> int:
 
         return run_log(args, replacing)
     outputs = [args.png, args.gif, args.mp4, args.html]
-    too_old = _too_old(args.record)
-    if too_old is not None:
-        print(f"robosoccer replay: {args.record}: {too_old}", file=sys.stderr)
-        return 2
+    _refuse_too_old(args.record)
     if not args.verify and not args.stats and not any(outputs):
         print(
             "robosoccer replay: give --verify, --stats, --png OUT --at T, --gif OUT, --mp4 OUT or --html OUT",

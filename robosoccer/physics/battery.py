@@ -54,7 +54,8 @@ def open_circuit(level: float, p: Record) -> float:
     x = min(max(level, 0.0), 100.0) * ((OCV_POINTS - 1) / 100.0)
     k = min(int(x), OCV_POINTS - 2)
     a = p.cell_ocv[k]
-    return p.battery_cells * (a + (p.cell_ocv[k + 1] - a) * (x - k))
+    volts: float = p.battery_cells * (a + (p.cell_ocv[k + 1] - a) * (x - k))
+    return volts
 
 
 @numba.njit(cache=True)

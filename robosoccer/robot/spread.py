@@ -71,7 +71,8 @@ def draw(spec: SpreadSpec, rng: np.random.Generator, n: int) -> Spread:
 
     back_emf = 1.0 + within(spec.motor_tolerance)
     resistance = 1.0 + within(spec.motor_tolerance)
-    direction = np.repeat(rng.uniform(-spec.direction_tolerance, spec.direction_tolerance, size=(n, 1)) + 0.0, 3, axis=1)
+    per_robot = rng.uniform(-spec.direction_tolerance, spec.direction_tolerance, size=(n, 1)) + 0.0
+    direction = np.repeat(per_robot, 3, axis=1)
     radius = 1.0 + within(spec.wheel_radius_tolerance)
     mounting = within(spec.mounting_tolerance_deg)
     phase = rng.uniform(0.0, 1.0, size=shape) if spec.encoder_phase else np.zeros(shape)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from msl_helpers import SCRIPTED, SCRIPTED_SEED
+from msl_helpers import SCRIPTED
 from station import Station, worldstate
 
 from robosoccer.match_config import load_match
@@ -21,6 +21,9 @@ from robosoccer.record import read_record
 from robosoccer.replay import verify
 
 CYAN, MAGENTA = DEFAULT_ADDRESSES
+REFBOX_SEED = 6
+"""Seed of the refbox match: one goal each (1-1), so both teams' GOAL and the kick-off after it are
+announced. (Seed 1, `SCRIPTED_SEED`, ends 0-0 since the battery model and spread of issue 18.)"""
 
 
 def test_two_stations_follow_the_scripted_match(play, tmp_path: Path) -> None:
@@ -30,7 +33,7 @@ def test_two_stations_follow_the_scripted_match(play, tmp_path: Path) -> None:
         "--transport",
         "local",
         "--seed",
-        str(SCRIPTED_SEED),
+        str(REFBOX_SEED),
         "--record",
         str(record),
         "--json",
@@ -80,7 +83,7 @@ def test_two_stations_follow_the_scripted_match(play, tmp_path: Path) -> None:
 
     # the same match without stations: the same commands, states and events, entry for entry
     plain = tmp_path / "plain.rsrec"
-    run_match(load_match(str(SCRIPTED)), SCRIPTED_SEED, record=plain)
+    run_match(load_match(str(SCRIPTED)), REFBOX_SEED, record=plain)
     strip = [e for e in entries if e["k"] not in ("msl_worldstate", "refbox")]
     assert strip == list(read_record(plain).entries)
 

@@ -4,6 +4,7 @@ and falls with the charge, and every robot's level reaches its sense, the world 
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -80,7 +81,7 @@ def test_the_charge_falls_by_the_current_drawn() -> None:
             sim._physics(0, 0)
             charge += float(sim.battery_current[0]) * dt
         levels.append(float(sim.battery_level[0]))
-    assert all(b <= a for a, b in zip(levels, levels[1:], strict=False))
+    assert all(b <= a for a, b in itertools.pairwise(levels))
     assert charge > 0.1  # a slow state 2 turn draws a tenth of an ampere or so
     assert levels[-1] == pytest.approx(100.0 - charge / (0.05 * 3600.0) * 100.0, abs=1e-9)
 

@@ -92,7 +92,8 @@ def test_the_ramp_feed_forward_keeps_the_floor_free_of_overshoot() -> None:
     spec = paper_conditions(SPEC)
     with_ff = floor_overshoot_of(spec, seed=1, runs=3)
     plain = floor_overshoot_of(dataclasses.replace(spec, pid=dataclasses.replace(spec.pid, feedforward=0.0)), 1, 3)
-    assert with_ff < 0.02 < 0.05 < plain
+    assert with_ff < 0.02
+    assert plain > 0.05
 
 
 def test_a_match_records_its_robots_and_verify_checks_them(tmp_path: Path) -> None:

@@ -125,6 +125,9 @@ class MatchRules:
     """Ball moving less than stuck_distance for this long in PLAY → dropped ball, s."""
     stuck_distance: float = 0.5
     """m."""
+    lock_time: float = 5.0
+    """Robots of both teams in contact with the ball for this long in PLAY (the ball locked
+    between them) → dropped ball, s (simulator choice: MSL gives the referee no number)."""
     dribble_limit: float = 3.0
     """Greatest distance a robot may move from the point it gained the ball while holding it, m."""
     backward_dribble_limit: float = 2.0

@@ -1,11 +1,12 @@
-"""`StuckRule`: the ball moving less than 0.5 m for 15 s in play → dropped ball."""
+"""`StuckRule`: the ball moving less than 0.5 m for 15 s in play, or locked between the teams
+for 5 s → dropped ball."""
 
 from __future__ import annotations
 
 from referee_testkit import BODIES, PLAY, snap
 
 from referee.stuck import StuckRule
-from robosoccer.game import MatchRules
+from robosoccer.game import MatchRules, Team
 from robosoccer.pitch import PITCHES
 
 PITCH = PITCHES["msl"]
@@ -50,3 +51,33 @@ def test_reset_forgets() -> None:
     rule.check(PLAY, snap(0.0, (1.0, 1.0)), PITCH, RULES, BODIES)
     rule.reset()
     assert rule.check(PLAY, snap(15.0, (1.0, 1.0)), PITCH, RULES, BODIES) == []
+
+
+def locked_feed(rule: StuckRule, contacts, dt: float = 0.1) -> list[tuple[float, str, str]]:  # type: ignore[no-untyped-def]
+    """Feed ticks whose ``touching`` is each entry of ``contacts``; the ball creeps 0.1 m a tick
+    (progress, so the distance test alone never fires)."""
+    events = []
+    for k, touching in enumerate(contacts):
+        tick = snap(k * dt, (-8.0 + 0.1 * k, 0.0), touching=touching)
+        events += [(round(e.t, 6), str(e.kind), e.detail) for e in rule.check(PLAY, tick, PITCH, RULES, BODIES)]
+    return events
+
+
+BOTH = [(Team.CYAN, 1), (Team.MAGENTA, 2)]
+
+
+def test_a_ball_locked_between_the_teams_for_5_s_is_stuck() -> None:
+    assert locked_feed(StuckRule(), [BOTH] * 80) == [(5.0, "stuck", "locked")]
+
+
+def test_short_breaks_do_not_end_a_lock_but_a_longer_one_does() -> None:
+    # 0.3 s breaks every 2 s: still one lock, called at 5 s of the first contact
+    flicker = ([BOTH] * 17 + [[(Team.CYAN, 1)]] * 3) * 5
+    assert locked_feed(StuckRule(), flicker) == [(5.0, "stuck", "locked")]
+    # a 0.7 s break (> LOCK_GAP) every 3 s starts the count again: never 5 s
+    broken = ([BOTH] * 23 + [[(Team.CYAN, 1)]] * 7) * 4
+    assert locked_feed(StuckRule(), broken) == []
+
+
+def test_one_team_alone_on_the_ball_is_not_a_lock() -> None:
+    assert locked_feed(StuckRule(), [[(Team.CYAN, 1), (Team.CYAN, 2)]] * 80) == []

@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import math
 
+from referee.touch import touching
 from robosoccer.game import Bodies, Event, EventKind, GameState, MatchRules, PlayMode, Snapshot
 from robosoccer.pitch import PitchSpec
-from referee.touch import touching
 
 LOCK_GAP = 0.5
 """Longest break in the teams' contact with the ball that still continues a lock, s: the ball

@@ -45,7 +45,6 @@ def test_event_at_the_ball() -> None:
     assert (event.x, event.y, event.team) == (3.1, -4.0, None)
 
 
-
 def test_reset_forgets() -> None:
     rule = StuckRule()
     rule.check(PLAY, snap(0.0, (1.0, 1.0)), PITCH, RULES, BODIES)

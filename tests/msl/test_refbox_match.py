@@ -21,9 +21,10 @@ from robosoccer.record import read_record
 from robosoccer.replay import verify
 
 CYAN, MAGENTA = DEFAULT_ADDRESSES
-REFBOX_SEED = 6
-"""Seed of the refbox match: one goal each (1-1), so both teams' GOAL and the kick-off after it are
-announced. (Seed 1, `SCRIPTED_SEED`, ends 0-0 since the battery model and spread of issue 18.)"""
+REFBOX_SEED = 1
+"""Seed of the refbox match (`team` vs `chaser`): it ends 2-0, so GOAL and the kick-off after it
+are announced. Chosen for having goals: the export's `SCRIPTED_SEED` (a talking chaser for cyan)
+ends 0-0 with `team`, as do seeds 0 and 5, since the battery model and the lock rule."""
 
 
 def test_two_stations_follow_the_scripted_match(play, tmp_path: Path) -> None:

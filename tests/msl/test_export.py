@@ -170,9 +170,10 @@ def test_the_exported_log_gives_the_records_goals_set_pieces_and_speeds(exported
 
 
 @pytest.mark.xfail(
-    reason="known bug, open: the log's 10 Hz stretch detection finds one stretch more than the record "
-    "(13 vs 12 on this seed since the goalkeeper change; 21 vs 20 with the battery branch) and the "
-    "totals disagree; it agreed on the old play only by chance",
+    reason="known bug, open: the log's stretch detection finds one stretch more than the record "
+    "(23 vs 22 on this seed with the battery model and the lock rule) and the totals disagree "
+    "(58.8 vs 40.6 s of 60: a log's stretch starts at the RefBox START, the start signal, a record's "
+    "when the restart is taken); it agreed on the old play only by chance",
     strict=False,
 )
 def test_the_exported_log_gives_the_records_play_stretches(exported) -> None:

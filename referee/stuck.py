@@ -6,13 +6,15 @@ In PLAY, the rule keeps an anchor (ball position and time). Whenever the ball is
 ``stuck_time`` old, the game is stuck: ``stuck`` at the ball's position. A robot that holds the
 ball still is stuck too; one that dribbles it is making progress.
 
-The game is also stuck when the ball is **locked** between the teams: robots of both teams in
+The game is also stuck when the ball is **locked** between robots: two or more robots in
 contact with it (`referee.touch.touching`: touching or holding it) for ``lock_time`` of play,
 breaks of at most `LOCK_GAP` not counting as an end. Two handlers gripping the one ball from
 either side can carry it slowly enough to beat neither the distance test above nor the pushing
-rule (each robot keeps under ``pushing_speed``) for a whole half; a referee whistles such a
-tussle dead. The event is the same ``stuck`` (detail ``"locked"``), so it is handled, logged
-and restarted (a dropped ball at the ball) like any other stuck game.
+rule (each robot keeps under ``pushing_speed``) for a whole half; two team-mates driving into the
+ball from either side (the `chaser` baseline's robots all chase it) can roll it along for as
+long. A referee whistles either tussle dead. The event is the same ``stuck`` (detail
+``"locked"``), so it is handled, logged and restarted (a dropped ball at the ball) like any other
+stuck game.
 """
 
 from __future__ import annotations
@@ -60,9 +62,8 @@ class StuckRule:
         return []
 
     def _locked(self, snap: Snapshot, t: float) -> float:
-        """How long the ball has been locked between the teams at ``t``, s (0: it is not)."""
-        teams = {key[0] for key in touching(snap)}
-        if len(teams) == 2:
+        """How long the ball has been locked between robots at ``t``, s (0: it is not)."""
+        if len(touching(snap)) >= 2:
             if self._locked_since is None or t - self._locked_last > LOCK_GAP:
                 self._locked_since = t
             self._locked_last = t

@@ -126,7 +126,7 @@ class MatchRules:
     stuck_distance: float = 0.5
     """m."""
     lock_time: float = 5.0
-    """Robots of both teams in contact with the ball for this long in PLAY (the ball locked
+    """Two or more robots in contact with the ball for this long in PLAY (the ball locked
     between them) → dropped ball, s (simulator choice: MSL gives the referee no number)."""
     dribble_limit: float = 3.0
     """Greatest distance a robot may move from the point it gained the ball while holding it, m."""

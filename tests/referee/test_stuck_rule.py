@@ -1,4 +1,4 @@
-"""`StuckRule`: the ball moving less than 0.5 m for 15 s in play, or locked between the teams
+"""`StuckRule`: the ball moving less than 0.5 m for 15 s in play, or locked between two robots
 for 5 s → dropped ball."""
 
 from __future__ import annotations
@@ -78,5 +78,6 @@ def test_short_breaks_do_not_end_a_lock_but_a_longer_one_does() -> None:
     assert locked_feed(StuckRule(), broken) == []
 
 
-def test_one_team_alone_on_the_ball_is_not_a_lock() -> None:
-    assert locked_feed(StuckRule(), [[(Team.CYAN, 1), (Team.CYAN, 2)]] * 80) == []
+def test_two_team_mates_lock_it_too_but_one_robot_alone_does_not() -> None:
+    assert locked_feed(StuckRule(), [[(Team.MAGENTA, 1), (Team.MAGENTA, 2)]] * 80) == [(5.0, "stuck", "locked")]
+    assert locked_feed(StuckRule(), [[(Team.CYAN, 1)]] * 80) == []

@@ -57,8 +57,10 @@ def _coerce(value: Any, hint: Any, key: str, source: str | Path | None) -> Any:
         return _coerce_tuple(value, hint, key, source, where)
     if origin in (typing.Union, types.UnionType):
         return _coerce_union(value, hint, key, source, where)
-    if dataclasses.is_dataclass(hint):
-        raise ConfigError(f"{where}: expected a table")
+    if dataclasses.is_dataclass(hint) and isinstance(hint, type):
+        if not isinstance(value, dict):
+            raise ConfigError(f"{where}: expected a table")
+        return build(hint, value, source, prefix=f"{key}.")  # an array of tables: a tuple of specs
     return value
 
 
@@ -90,6 +92,8 @@ def _coerce_tuple(value: Any, hint: Any, key: str, source: str | Path | None, wh
     if not isinstance(value, list | tuple):
         raise ConfigError(f"{where}: expected an array, got {_shown(value)}")
     if len(args) == 2 and args[1] is Ellipsis:
+        if dataclasses.is_dataclass(args[0]):  # an array of tables: name the item in errors
+            return tuple(_coerce(v, args[0], f"{key}[{i}]", source) for i, v in enumerate(value))
         return tuple(_coerce(v, args[0], key, source) for v in value)
     if len(value) != len(args):
         raise ConfigError(f"{where}: expected {len(args)} values, got {len(value)}")
@@ -113,9 +117,10 @@ def _coerce_union(value: Any, hint: Any, key: str, source: str | Path | None, wh
 def override(spec: T, table: dict[str, Any], source: str | Path | None = None, prefix: str = "") -> T:
     """Return a copy of the frozen dataclass ``spec`` with the values of ``table`` applied.
 
-    Nested dataclass fields take nested tables. An unknown key raises `ConfigError` naming the
-    key (dotted path) and ``source``; so does a value of the wrong type or one the spec's own
-    validation rejects.
+    Nested dataclass fields take nested tables, and a ``tuple[Spec, ...]`` field an array of
+    tables (``[[scenario.robots]]``; errors name the item, ``scenario.robots[1].x``). An unknown
+    key raises `ConfigError` naming the key (dotted path) and ``source``; so does a value of the
+    wrong type or one the spec's own validation rejects.
     """
     if not dataclasses.is_dataclass(spec) or isinstance(spec, type):
         raise TypeError("override needs a dataclass instance")
@@ -143,6 +148,23 @@ def override(spec: T, table: dict[str, Any], source: str | Path | None = None, p
     except (ValueError, TypeError) as exc:
         where = f"{prefix.rstrip('.')}{_describe(source)}" if prefix else str(source or "table")
         raise ConfigError(f"{where}: {exc}") from exc
+
+
+def build(cls: type[T], table: dict[str, Any], source: str | Path | None = None, prefix: str = "") -> T:
+    """A new ``cls`` (a frozen dataclass) from ``table``: `override` of its defaults, where a
+    field without a default must be in the table (`ConfigError` naming the key otherwise)."""
+    required = [f.name for f in dataclasses.fields(cls)  # type: ignore[arg-type]  # cls is a dataclass
+                if f.init and f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
+    missing = [name for name in required if name not in table]
+    if missing:
+        raise ConfigError(f"key '{prefix}{missing[0]}'{_describe(source)}: required")
+    hints = typing.get_type_hints(cls)
+    first = {name: _coerce(table[name], hints[name], f"{prefix}{name}", source) for name in required}
+    try:
+        base = cls(**first)
+    except (ValueError, TypeError) as exc:
+        raise ConfigError(f"{prefix.rstrip('.')}{_describe(source)}: {exc}") from exc
+    return override(base, {k: v for k, v in table.items() if k not in first}, source, prefix)
 
 
 def load_toml(path: str | Path) -> dict[str, Any]:

@@ -51,6 +51,7 @@ from robosoccer.game import (
 )
 from robosoccer.match_config import MatchConfig
 from robosoccer.pitch import wall_segments
+from robosoccer.scenario import ScenarioInitializer
 from robosoccer.scene import Initializer, KickOffInitializer, RobotPose, Scene
 from robosoccer.sense import MatchInfo, RefereeView, Sense
 from robosoccer.sensing import PERCEPTIONS, Perception
@@ -100,10 +101,19 @@ class Counters:
     """Per team name, per fault kind: the decisions that ended in that fault."""
 
 
+def default_initializer(config: MatchConfig) -> Initializer:
+    """Where a match of ``config`` starts unless told: its scenario's draw, else the kick-off."""
+    if config.scenario.enabled:
+        seat_x = config.robot.seat_x(config.ball.radius)
+        return ScenarioInitializer(config.scenario, config.pitch_spec().length, seat_x)
+    return KickOffInitializer()
+
+
 class Match:
     """A match between two teams; stepped one decision period at a time.
 
-    ``initializer`` makes the scene it starts from (`robosoccer.scene`; default
+    ``initializer`` makes the scene it starts from (`robosoccer.scene`; default: the match
+    file's scenario, `robosoccer.scenario.ScenarioInitializer`, if it has one, else
     `KickOffInitializer`, the opening kick-off), called once here with the referee and the
     match's own seeded scene generator.
     """
@@ -123,7 +133,7 @@ class Match:
         self.referee = Referee(
             self.pitch, self.rules, {Team.CYAN: config.players, Team.MAGENTA: config.players}, bodies=config.bodies()
         )
-        self.initializer: Initializer = initializer or KickOffInitializer()
+        self.initializer: Initializer = initializer or default_initializer(config)
         scene = self.initializer(self.referee, np.random.default_rng(streams[3]))
         poses = self._poses(scene)
         self.state: GameState = self.referee.reset(scene.state)

@@ -4,7 +4,8 @@ A match file (`matches/*.toml`) states only what differs from these defaults; un
 raise `ConfigError` naming the key and the file. Tables: ``[rates]`` (`RatesSpec`),
 ``[robot]`` (`RobotSpec`, nested ``[robot.motor]`` etc.), ``[ball]`` (`BallSpec`),
 ``[rules]`` (`MatchRules`, nested ``[rules.events]``), ``[link]`` (`LinkFaultsSpec`, nested
-``[link.downlink]``/``[link.uplink]``); top-level keys below. The referee's
+``[link.downlink]``/``[link.uplink]``), ``[scenario]`` (`robosoccer.scenario.ScenarioSpec`: an
+academy scenario's randomized start, early end, learners and rewards); top-level keys below. The referee's
 sizes of robots and ball are `bodies`, read from ``[robot]`` and ``[ball]``.
 """
 
@@ -26,6 +27,7 @@ from robosoccer.perception_spec import PERCEPTIONS
 from robosoccer.pitch import PITCHES, PitchSpec
 from robosoccer.rates import RatesSpec
 from robosoccer.robot.spec import RobotSpec
+from robosoccer.scenario import ScenarioSpec
 
 MATCHES_DIR = Path(__file__).resolve().parent.parent / "matches"
 """The bundled match files."""
@@ -61,6 +63,8 @@ class MatchConfig:
     """The link's faults (``[link]``, `robosoccer.link_faults`); the default has none."""
     refbox: RefboxSpec = field(default_factory=RefboxSpec)
     """Which MSL base station plays which colour under ``play --refbox`` (``[refbox]``, docs/msl.md)."""
+    scenario: ScenarioSpec = field(default_factory=ScenarioSpec)
+    """An academy scenario (``[scenario]``, `robosoccer.scenario`); the default has none."""
 
     def __post_init__(self) -> None:
         require(self.pitch in PITCHES, f"pitch must be one of {sorted(PITCHES)}, got {self.pitch!r}")
@@ -89,6 +93,11 @@ class MatchConfig:
         except ValueError as exc:  # the distances are [rules] keys: name that table
             sizes = f"robot.radius {self.robot.radius:g} m, ball.radius {self.ball.radius:g} m"
             raise FieldValueError("rules", f"{exc} ({sizes})") from exc
+        if self.scenario.enabled:
+            try:
+                self.scenario.check_players(self.players)
+            except ValueError as exc:
+                raise FieldValueError("scenario.robots", str(exc)) from exc
 
     def bodies(self) -> Bodies:
         """The robots' and the ball's radii as the referee judges with them: the specs' own."""
@@ -106,11 +115,14 @@ class MatchConfig:
             del table["link"]
         if self.refbox.is_default:  # likewise: a match file without [refbox] writes the old header
             del table["refbox"]
+        if not self.scenario.enabled:  # and without [scenario]
+            del table["scenario"]
         return table
 
 
 def find_match_file(name_or_path: str) -> Path:
-    """A match file path, or the bundled ``matches/<name>.toml``; a name no file system accepts
+    """A match file path, or the bundled ``matches/<name>.toml`` (``academy/empty_goal`` is
+    ``matches/academy/empty_goal.toml``); a name no file system accepts
     (a NUL in it, too long) is a `ConfigError` like a missing file."""
     path = Path(name_or_path)
     try:
@@ -123,7 +135,8 @@ def find_match_file(name_or_path: str) -> Path:
             return path
     except (OSError, ValueError) as exc:
         raise ConfigError(f"no match file {name_or_path[:80]!r}: {getattr(exc, 'strerror', None) or exc}") from exc
-    known = ", ".join(sorted(p.stem for p in MATCHES_DIR.glob("*.toml")))
+    bundled = (p.relative_to(MATCHES_DIR).with_suffix("").as_posix() for p in MATCHES_DIR.rglob("*.toml"))
+    known = ", ".join(sorted(bundled))
     raise ConfigError(f"no match file '{name_or_path}' (bundled: {known})")
 
 

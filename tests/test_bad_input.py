@@ -266,7 +266,12 @@ def test_every_default_lies_in_its_range() -> None:
         load_match(name)
 
 
-_NUMERIC = [(path, hint) for path, hint in MATCH_KEYS if hint in (float, int) or typing.get_origin(hint) is tuple]
+_NUMERIC = [
+    (path, hint) for path, hint in MATCH_KEYS
+    if hint in (float, int)
+    or (typing.get_origin(hint) is tuple and all(a in (float, int, Ellipsis) for a in typing.get_args(hint)))
+]
+"""Numbers and tuples of numbers (not the tuples of names or of tables, e.g. ``scenario.end_on``)."""
 
 
 @pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf, 1e300, -1e300])

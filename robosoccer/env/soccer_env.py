@@ -13,14 +13,22 @@ Scenes: ``initializer`` (a `robosoccer.scene.Initializer`, default the kick-off)
 and robots at every reset; ``reset(options={"scene": scene})`` starts one episode from a given
 `robosoccer.scene.Scene` instead.
 
-Episodes: all agents terminate together at full time; all are truncated together after
-``max_cycles`` steps (None: never). Seeding: ``reset(seed=s)`` plays `Match(config, s)`;
+Scenarios (a match file with ``[scenario]``, `robosoccer.scenario`: the academy in
+``matches/academy/``): the match starts from the scenario's seeded draw; the episode ends early
+— terminated — at the first step with an event the scenario's ``end_on`` lists (a goal, the
+ball out, any stoppage), and is truncated at its ``time_limit``; its ``learners`` and
+``[scenario.reward]`` are the defaults of those arguments; its parked robots get state 0.
+
+Episodes: all agents terminate together at full time (or a scenario's end); all are truncated
+together after ``max_cycles`` steps (None: never) or at a scenario's time limit. Seeding:
+``reset(seed=s)`` plays `Match(config, s)`;
 ``reset()`` draws the match seed from the env's own generator (seeded by the last seeded reset,
 else once from OS entropy), never from numpy's global state.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import warnings
 from collections.abc import Mapping
@@ -32,17 +40,18 @@ from gymnasium.utils import EzPickle
 from numpy.typing import NDArray
 from pettingzoo import ParallelEnv
 
-from robosoccer.command import Command
+from robosoccer.command import STOP, Command
 from robosoccer.config import override
 from robosoccer.env.action import ACTION_FORMATS
 from robosoccer.env.observation import ObservationLayout
-from robosoccer.env.reward import REWARDS, TERMS, RewardSpec, StepFacts, team_terms
-from robosoccer.env.state import StateLayout
+from robosoccer.env.reward import TERMS, Rewarder, RewardSpec, StepFacts, reward_spec
+from robosoccer.env.state import STATE_FRAMES, StateLayout, TeamStateLayout
 from robosoccer.fault import Fault
-from robosoccer.game import Event, Team
+from robosoccer.game import Event, PlayMode, Team
 from robosoccer.match import Match
 from robosoccer.match_config import MatchConfig, load_match
 from robosoccer.runner import Runner
+from robosoccer.scenario import STOPPED_END
 from robosoccer.scene import FixedScene, Initializer, Scene
 from robosoccer.sense import Sense
 
@@ -83,16 +92,21 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
     Arguments (keyword only; anything else raises TypeError):
 
     - ``match``: match file path, bundled name ("1v1", "3v3", …) or a `MatchConfig`.
-    - ``learners``: "both" (default; agents for every robot), "cyan" or "magenta".
+    - ``learners``: "both", "cyan" or "magenta" (default: a scenario's ``learners``, else "both").
     - ``opponent``: strategy spec of the other team when ``learners`` is one team (default: the
       match file's strategy for that team); an error with ``learners="both"``.
     - ``max_cycles``: steps before truncation (None: play to full time).
     - ``render_mode``: None, "rgb_array" or "human".
     - ``action_format``: "dict" (the robot's parameters) or "box" (flat [−1, 1]⁵).
-    - ``reward``: "sparse", "shaped" or a `RewardSpec`.
+    - ``reward``: a preset ("sparse", "shaped", "scoring", "checkpoints", "academy"), a
+      comma-separated term list ("scoring,checkpoints,ball_approach") or a `RewardSpec`
+      (default: a scenario's ``[scenario.reward]``, else "sparse").
     - ``perception``: "ideal" or "realistic" (default: the match file's).
     - ``initializer``: a `robosoccer.scene.Initializer` placing ball and robots at every reset
-      (default: the kick-off); ``reset(options={"scene": scene})`` overrides it for one episode.
+      (default: the match file's scenario, else the kick-off); ``reset(options={"scene": scene})``
+      overrides it for one episode.
+    - ``state_frame``: the frame of `state`: "world" (default) or a team's, "cyan" or
+      "magenta" (that team attacks +x, its robots first; `TeamStateLayout`).
 
     Pickling (`EzPickle`, for subprocess vector envs) rebuilds the env from these arguments: a
     fresh env that needs a reset, not a snapshot of the match.
@@ -104,19 +118,27 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         self,
         *,
         match: str | os.PathLike[str] | MatchConfig = DEFAULT_MATCH,
-        learners: str = "both",
+        learners: str | None = None,
         opponent: str | None = None,
         max_cycles: int | None = None,
         render_mode: str | None = None,
         action_format: str = "dict",
-        reward: str | RewardSpec = "sparse",
+        reward: str | RewardSpec | None = None,
         perception: str | None = None,
         initializer: Initializer | None = None,
+        state_frame: str = "world",
     ) -> None:
         EzPickle.__init__(
             self, match=match, learners=learners, opponent=opponent, max_cycles=max_cycles, render_mode=render_mode,
             action_format=action_format, reward=reward, perception=perception, initializer=initializer,
+            state_frame=state_frame,
         )
+        self.config = resolve_match(match, perception)
+        scenario = self.config.scenario
+        if learners is None:
+            learners = scenario.learners if scenario.enabled else "both"
+        if reward is None:
+            reward = scenario.reward if scenario.enabled else "sparse"
         if learners not in LEARNERS:
             raise ValueError(f"learners must be one of {sorted(LEARNERS)}, got {learners!r}")
         if opponent is not None and learners == "both":
@@ -128,19 +150,20 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
             raise ValueError(f"render_mode must be None or one of {metadata['render_modes']}, got {render_mode!r}")
         if action_format not in ACTION_FORMATS:
             raise ValueError(f"action_format must be one of {sorted(ACTION_FORMATS)}, got {action_format!r}")
-        if isinstance(reward, str):
-            if reward not in REWARDS:
-                raise ValueError(f"reward must be one of {sorted(REWARDS)} or a RewardSpec, got {reward!r}")
-            reward = REWARDS[reward]
-        elif not isinstance(reward, RewardSpec):
-            raise TypeError(f"reward must be a preset name or a RewardSpec, got {reward!r}")
-        self.config = resolve_match(match, perception)
+        if state_frame not in STATE_FRAMES:
+            raise ValueError(f"state_frame must be one of {', '.join(STATE_FRAMES)}, got {state_frame!r}")
+        reward = reward_spec(reward)
         self.learners = learners
         self.max_cycles = max_cycles
         self.render_mode = render_mode
         self.action_format = action_format
         self.reward_spec = reward
         self.initializer = initializer
+        self.scenario = scenario if scenario.enabled else None
+        """The match file's scenario (`robosoccer.scenario.ScenarioSpec`), or None."""
+        self._end_on = frozenset(scenario.end_on) if scenario.enabled else frozenset()
+        self._end_on_stop = STOPPED_END in self._end_on
+        self._time_limit = scenario.time_limit if scenario.enabled and scenario.time_limit > 0 else None
         self.metadata = {**metadata, "render_fps": self.config.rates.decision_hz}
 
         self.match = Match(self.config, 0)  # replaced at every reset; fixes the robots' order
@@ -157,16 +180,25 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         """Team of each robot, in robot order."""
         self._teams = teams
 
+        parked = scenario.parked() if scenario.enabled else frozenset()
+        self._parked = [i for i, r in enumerate(robots) if (r.team, r.number) in parked]
+        """Robot index of each parked robot (a scenario's: state 0 throughout)."""
         other = [t for t in Team if t not in teams]
         spec = opponent or (getattr(self.config, other[0].value) if other else None)
-        self._others = [i for i, r in enumerate(robots) if r.team not in teams and spec]
+        self._others = [i for i, r in enumerate(robots) if r.team not in teams and spec and i not in self._parked]
         """Robot index of each robot a strategy drives (the other team's, with an opponent)."""
         self._runner = Runner.of([spec] * len(self._others)) if spec and self._others else None
         self.opponent = spec
 
         pitch = self.config.pitch_spec()
         self.observation_layout = ObservationLayout(self.config.players, pitch.length, self.config.rules.half_duration)
-        self.state_layout = StateLayout([r.key() for r in robots], pitch.length, self.config.rules.half_duration)
+        self.state_frame = state_frame
+        if state_frame == "world":
+            self.state_layout: StateLayout | TeamStateLayout = StateLayout(
+                [r.key() for r in robots], pitch.length, self.config.rules.half_duration)
+        else:
+            self.state_layout = TeamStateLayout(Team(state_frame), self.config.players, pitch.length,
+                                                self.config.rules.half_duration)
         self._format = ACTION_FORMATS[action_format]()
         agents = self.possible_agents
         self.observation_spaces: dict[str, spaces.Box] = {a: self.observation_layout.space() for a in agents}
@@ -181,6 +213,10 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         self._half_length = pitch.length / 2
         self._dt = 1.0 / self.config.rates.decision_hz
         self._clipped: dict[str, int] = {}
+        self._rewarder = Rewarder(reward, self._half_length)
+        self._returns: dict[Team, float] = dict.fromkeys(Team, 0.0)
+        self._nearest: dict[Team, float] = {}
+        self._end: str | None = None
         self._renderer: Any = None
         self._window: Any = None
         self._headless = False
@@ -216,6 +252,10 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         self._clipped = dict.fromkeys(self.agents, 0)
         self._senses = match.observe()
         self._ball_x = float(match.sim.ball_position[0, 0])
+        self._rewarder.reset()
+        self._returns = dict.fromkeys(Team, 0.0)
+        self._nearest = self._nearest_distances()
+        self._end = None
         zero = dict.fromkeys(TERMS, 0.0)
         infos = self._infos([], dict.fromkeys(self.agents, False), {t: zero for t in self._teams})
         if self.render_mode == "human":
@@ -250,28 +290,45 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
             answers = self._runner.decide([senses[i] for i in self._others])
             for i, answer in zip(self._others, answers, strict=True):
                 commands[i] = answer
+        for i in self._parked:
+            commands[i] = STOP
+        live_before = match.state.mode.is_live
         match.apply(commands)
         events = match.events[self._logged:]
         self._logged = len(match.events)
         self._senses = match.observe()
         self._cycles += 1
 
-        ball_x = float(match.sim.ball_position[0, 0])
+        ball_x, ball_y = match.sim.ball_position[0].tolist()
         holding = match.sim.ir.tolist()  # per robot: its IR sensors see the ball
         holders = frozenset(team for team, holds in zip(self._robot_teams, holding, strict=True) if holds)
-        facts = StepFacts(events, match.state, ball_x - self._ball_x, holders, self._dt)
+        controllers = frozenset(team for team, _ in match.snapshot.touching)
+        nearest = self._nearest_distances()
+        facts = StepFacts(events, match.state, ball_x - self._ball_x, holders, self._dt, (ball_x, ball_y),
+                          controllers, self._nearest, nearest)
         self._ball_x = ball_x
+        self._nearest = nearest
         terms = {}
         team_reward = {}
-        for team in self._teams:
-            values = team_terms(self.reward_spec, facts, team, self._half_length)
+        for team in Team:  # both teams, learning or not: the returns of both are in the infos
+            values = self._rewarder.terms(facts, team)
             terms[team] = dict(zip(TERMS, values, strict=True))
             team_reward[team] = float(sum(values))  # the sum of the terms, in TERMS order
+            self._returns[team] += team_reward[team]
         agent_team = self._agent_team
         rewards = {a: team_reward[agent_team[a]] for a in self.agents}
 
-        terminated = match.done
-        truncated = not terminated and self.max_cycles is not None and self._cycles >= self.max_cycles
+        end = self._ending(events, live_before)
+        terminated = match.done or end is not None
+        if match.done and end is None:
+            end = "full_time"
+        truncated = False
+        if not terminated:
+            if self._time_limit is not None and match.time >= self._time_limit - 1e-9:
+                truncated, end = True, "time_limit"
+            elif self.max_cycles is not None and self._cycles >= self.max_cycles:
+                truncated, end = True, "max_cycles"
+        self._end = end
         terminations = dict.fromkeys(self.agents, terminated)
         truncations = dict.fromkeys(self.agents, truncated)
         observations = self._observations()
@@ -283,8 +340,35 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         return observations, rewards, terminations, truncations, infos
 
     def state(self) -> NDArray[np.float32]:
-        """The global state (world frame, ground truth) for centralised critics; see `StateLayout`."""
+        """The global state (ground truth) for centralised critics, in ``state_frame``: the world
+        frame (`StateLayout`) or a team's (`TeamStateLayout`)."""
         return self.state_layout.encode(self.match)
+
+    def _ending(self, events: list[Event], live_before: bool) -> str | None:
+        """Why a scenario's episode ends at this step (the first event kind of ``end_on`` seen,
+        or "stopped" when play was stopped and ``end_on`` has it), else None."""
+        if not self._end_on:
+            return None
+        for event in events:
+            if event.kind in self._end_on:
+                return str(event.kind)
+        if self._end_on_stop and live_before and self.match.state.mode is PlayMode.STOPPED:
+            return STOPPED_END
+        return None
+
+    def _nearest_distances(self) -> dict[Team, float]:
+        """Per team: the distance from its nearest robot's centre to the ball now, m (only when
+        a reward term needs it, else empty)."""
+        if not self.reward_spec.ball_approach:
+            return {}
+        sim = self.match.sim
+        offsets = sim.pose[:, :2] - sim.ball_position[0]
+        distances = np.hypot(offsets[:, 0], offsets[:, 1]).tolist()
+        nearest: dict[Team, float] = {}
+        for team, distance in zip(self._robot_teams, distances, strict=True):
+            if distance < nearest.get(team, math.inf):
+                nearest[team] = distance
+        return nearest
 
     # -- rendering ------------------------------------------------------------------------
 
@@ -359,6 +443,8 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
             "mode": match.state.mode.value,
             "score": {"cyan": match.state.score[0], "magenta": match.state.score[1]},
             "events": tuple(e.to_dict() for e in events),
+            "returns": {team.value: value for team, value in self._returns.items()},
+            "end": self._end,
             "counters": {
                 "strategy_errors": c.strategy_errors,
                 "invalid_commands": c.invalid_commands,

@@ -1,4 +1,4 @@
-"""`StateLayout`: the global state for centralised critics, as one flat float32 vector.
+"""`StateLayout` and `TeamStateLayout`: the global state for centralised critics, one flat float32 vector.
 
 Ground truth in the **world frame** (x along the pitch, origin at the centre spot; cyan attacks
 +x in the first half and −x in the second: see ``referee.second_half``), from the simulation
@@ -10,6 +10,11 @@ velocities by `SPEED_SCALE` / `SPIN_SCALE`; every value is clipped into its boun
     referee     mode.<m> (one-hot), restart_cyan, restart_magenta, has_restart_spot,
                 restart_spot_x, restart_spot_y, stopped, score_difference (cyan − magenta),
                 clock, second_half
+
+`TeamStateLayout` is the same ground truth in one team's frame (the env's ``state_frame``): the
+team attacks +x whatever the half, its robots come first (``own_0`` … ``own_{N−1}``, then
+``opponent_0`` …), and the referee block says own/opponent instead of cyan/magenta, as the
+observations do — so one critic serves both sides of a self-play match.
 """
 
 from __future__ import annotations
@@ -30,7 +35,7 @@ from robosoccer.env.observation import (
     mode_fields,
     position_fields,
 )
-from robosoccer.game import Team
+from robosoccer.game import Team, attack_direction
 from robosoccer.match import Match
 
 SPEED_SCALE = 10.0
@@ -103,6 +108,82 @@ class StateLayout(FieldTable):
             spot[1] * s if spot is not None else 0.0,
             float(match.referee.stopped),
             (state.score[0] - state.score[1]) / SCORE_CAP,
+            state.clock / self.half_duration,
+            float(state.half == 2),
+        ]
+        out = np.array(values, dtype=np.float32)
+        return np.clip(out, self.low, self.high, out=out)
+
+
+STATE_FRAMES = ("world", "cyan", "magenta")
+"""The env's ``state_frame`` values: the world frame, or a team's."""
+
+
+class TeamStateLayout(FieldTable):
+    """The global state of a match of ``team_size`` a side, in ``team``'s frame."""
+
+    what = "state"
+
+    def __init__(self, team: Team, team_size: int, pitch_length: float, half_duration: float) -> None:
+        self.team = team
+        self.team_size = team_size
+        self.scale = 2.0 / pitch_length
+        self.half_duration = half_duration
+        frame = f"{team.value}'s frame"
+        fields: list[Field] = [*position_fields("ball.", f"the ball, {frame}"), *_velocity("ball.", "the ball")]
+        for side in ("own", "opponent"):
+            for n in range(team_size):
+                name = f"{side}_{n}"
+                fields += [
+                    *position_fields(f"{name}.", f"{side} robot {n}, {frame}"),
+                    *direction_fields(f"{name}.", "angle", f"{side} robot {n}'s facing, {frame}"),
+                    *_velocity(f"{name}.", f"{side} robot {n}, {frame}"),
+                    Field(f"{name}.spin", -VELOCITY_BOUND, VELOCITY_BOUND,
+                          f"angular velocity of {side} robot {n}, rad/s ÷ {SPIN_SCALE:g} (CCW +)"),
+                    flag(f"{name}.has_ball", f"{side} robot {n}'s IR sensors see the ball"),
+                ]
+        fields += [
+            *mode_fields("referee."),
+            flag("referee.restart_own", "our team takes the pending or current restart"),
+            flag("referee.restart_opponent", "the opponents take it"),
+            flag("referee.has_restart_spot", "a restart spot is set"),
+            *position_fields("referee.restart_spot_", f"the restart spot, {frame} (0 if none)"),
+            flag("referee.stopped", "robots are held in state 0"),
+            Field("referee.score_difference", -1.0, 1.0, f"(own − opponent goals) ÷ {SCORE_CAP}, clipped"),
+            Field("referee.clock", 0.0, 1.0, "seconds played in this half ÷ half_duration, clipped"),
+            flag("referee.second_half", "the second half is being played"),
+        ]
+        self._define(fields)
+
+    def encode(self, match: Match) -> NDArray[np.float32]:
+        """The state of ``match`` now in the team's frame (a new array)."""
+        state = match.state
+        turn = 1.0 if attack_direction(self.team, state.half) > 0 else -1.0
+        """+1: the team frame is the world frame; −1: turned by π."""
+        s = self.scale * turn
+        sim = match.sim
+        v = SPEED_SCALE / turn
+        ball, ball_v = sim.ball_position[0], sim.ball_velocity[0]
+        values = [ball[0] * s, ball[1] * s, ball_v[0] / v, ball_v[1] / v]
+        order = sorted(range(len(match.robots)), key=lambda i: (match.robots[i].team is not self.team, i))
+        for i in order:
+            x, y, angle = sim.pose[i]
+            vx, vy, spin = sim.velocity[i]
+            values += [x * s, y * s, turn * math.cos(angle), turn * math.sin(angle), vx / v, vy / v,
+                       spin / SPIN_SCALE, float(sim.ir[i])]
+        mode = [0.0] * len(MODES)
+        mode[MODE_INDEX[state.mode.value]] = 1.0
+        values += mode
+        spot = state.restart_spot
+        own, opponent = state.score if self.team is Team.CYAN else state.score[::-1]
+        values += [
+            float(state.restart_team is self.team),
+            float(state.restart_team is not None and state.restart_team is not self.team),
+            float(spot is not None),
+            spot[0] * s if spot is not None else 0.0,
+            spot[1] * s if spot is not None else 0.0,
+            float(match.referee.stopped),
+            (own - opponent) / SCORE_CAP,
             state.clock / self.half_duration,
             float(state.half == 2),
         ]

@@ -10,7 +10,8 @@ from env_testkit import quick_match
 
 from robosoccer.env import parallel_env
 
-INFO_KEYS = {"t", "mode", "score", "events", "counters", "action_clipped", "clipped_actions", "reward_terms"}
+INFO_KEYS = {"t", "mode", "score", "events", "returns", "end", "counters", "action_clipped", "clipped_actions",
+             "reward_terms"}
 
 
 def run(e, steps: int | None = None) -> tuple[int, tuple]:  # type: ignore[no-untyped-def]

@@ -47,7 +47,9 @@ GOAL_MAGENTA = Event(1.0, "goal", MAGENTA, 0, -6.5, 0.0, "own_goal")
     ],
 )
 def test_team_terms(spec: RewardSpec, step: StepFacts, team: Team, expected: tuple[float, float, float]) -> None:
-    assert team_terms(spec, step, team, half_length=6.0) == pytest.approx(expected)
+    terms, collected = team_terms(spec, step, team, half_length=6.0)
+    assert terms == pytest.approx((*expected, 0.0, 0.0))  # checkpoints and ball_approach are off in these specs
+    assert collected == 0
 
 
 def ball_in_goal(side: int, half: int, learners: str = "both") -> tuple[dict[str, float], dict[str, dict]]:
@@ -73,7 +75,8 @@ def test_a_goal_gives_plus_one_for_and_minus_one_against(side: int, half: int, s
     assert info["events"][0]["team"] == scorer
     assert info["score"][scorer] == 1 and info["score"][other] == 0
     assert info["mode"] == "stopped"
-    assert info["reward_terms"] == {"goals": 1.0, "ball_progress": 0.0, "possession": 0.0}
+    assert info["reward_terms"] == {"goals": 1.0, "ball_progress": 0.0, "possession": 0.0, "checkpoints": 0.0,
+                                    "ball_approach": 0.0}
 
 
 def test_a_single_learning_team_is_rewarded_for_goals_against_it() -> None:

@@ -135,8 +135,8 @@ def find_match_file(name_or_path: str) -> Path:
             return path
     except (OSError, ValueError) as exc:
         raise ConfigError(f"no match file {name_or_path[:80]!r}: {getattr(exc, 'strerror', None) or exc}") from exc
-    bundled = (p.relative_to(MATCHES_DIR).with_suffix("").as_posix() for p in MATCHES_DIR.rglob("*.toml"))
-    known = ", ".join(sorted(bundled))
+    names = (file.relative_to(MATCHES_DIR).with_suffix("").as_posix() for file in MATCHES_DIR.rglob("*.toml"))
+    known = ", ".join(sorted(names))
     raise ConfigError(f"no match file '{name_or_path}' (bundled: {known})")
 
 

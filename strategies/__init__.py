@@ -8,7 +8,10 @@ A strategy spec is one of
   resolved; importing robosoccer changes no ``sys.path``);
 - ``path/to/file.py:Class``: a class in a Python file loaded by its path (relative to the current
   working directory), its own directory first on the import path while it loads, as
-  ``python path/to/file.py`` would run it; a file is loaded once per process.
+  ``python path/to/file.py`` would run it; a file is loaded once per process;
+- ``policy:path/to/policy.zip``: a policy trained by ``robosoccer train``
+  (`robosoccer.learn.policy_strategy`, imported by name as a ``module:Class`` spec is; it needs
+  the ``[rl]`` extra, ``pip install -e ".[rl]"``).
 
 The class must follow `strategies.base.Strategy` (``reset(info, rng)`` and ``decide(sense)``) and
 take no constructor arguments; the match makes one instance per robot. Anything else is a
@@ -51,10 +54,21 @@ class StrategyError(ValueError):
     """A strategy spec that names nothing loadable."""
 
 
+POLICY_PREFIX = "policy:"
+"""The prefix of a trained-policy spec, ``policy:DIR/policy.zip``."""
+POLICY_MODULE = "robosoccer.learn.policy_strategy"
+"""Where a trained policy becomes a strategy class (``strategy_class(spec, path)``)."""
+
+
 def resolve(spec: str) -> type:
-    """The class a strategy spec names (registered name, ``module:Class`` or ``file.py:Class``)."""
+    """The class a strategy spec names (registered name, ``module:Class``, ``file.py:Class`` or
+    ``policy:FILE``)."""
     if spec in REGISTRY:
         return REGISTRY[spec]
+    if spec.startswith(POLICY_PREFIX):
+        module = importlib.import_module(POLICY_MODULE)  # by name: the plug-ins import no engine
+        policy_class: type = module.strategy_class(spec, spec.removeprefix(POLICY_PREFIX))
+        return policy_class
     source, sep, class_name = spec.rpartition(":")
     if not sep or not source or not class_name:
         known = ", ".join(sorted(REGISTRY))
@@ -180,4 +194,4 @@ def _accepts(function: Callable[..., object], arguments: tuple[object, ...]) -> 
     return True
 
 
-__all__ = ["REGISTRY", "Strategy", "StrategyError", "make", "resolve"]
+__all__ = ["POLICY_PREFIX", "REGISTRY", "Strategy", "StrategyError", "make", "resolve"]

@@ -45,7 +45,8 @@ def _robosoccer(*args: str) -> subprocess.CompletedProcess[str]:
     )
 
 
-SUBCOMMANDS = ("calibrate", "bench", "play", "strategy", "router", "watch", "replay", "export", "tournament")
+SUBCOMMANDS = ("calibrate", "bench", "play", "strategy", "router", "watch", "replay", "export", "tournament", "train",
+               "evaluate")
 
 
 @pytest.mark.parametrize("module", ["robosoccer", "robosoccer.cli"])

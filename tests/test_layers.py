@@ -67,6 +67,9 @@ CONFINED = {
     "cryptography": "robosoccer.security",  # the secure link's certificates
     "ray": "robosoccer.tournament.engine_ray",  # issue 15: an optional extra, only the Ray engine needs it
     "openskill": "robosoccer.tournament.rating",  # issue 15: one module rates, the rest sees `Rating`
+    "torch": "robosoccer.learn",  # the [rl] extra: training, evaluation and trained policies only
+    "stable_baselines3": "robosoccer.learn",
+    "tensorboard": "robosoccer.learn",
 }
 """A third-party library and the only room that may import it. Gymnasium is used today only by
 `robosoccer.env` (spaces, EzPickle), as PettingZoo is; DESIGN names it nowhere else."""
@@ -76,6 +79,7 @@ GAME_LOOP = ("robosoccer.match", "robosoccer.simulation", "robosoccer.robot", "r
 
 ADAPTERS = ("robosoccer.env", "robosoccer.transport", "robosoccer.cli", "zenoh", "pettingzoo", "gymnasium")
 ADAPTERS += ("robosoccer.tournament", "ray", "openskill")  # issue 15: tournaments drive matches, never the reverse
+ADAPTERS += ("robosoccer.learn", "torch", "stable_baselines3")  # training and policies drive matches, never the reverse
 """What wraps the game (the PettingZoo env, the zenoh link, the command line) and their libraries:
 the game loop imports none of them (DESIGN.md §3: "the match loop knows nothing of PettingZoo or
 zenoh; env and transport wrap it")."""

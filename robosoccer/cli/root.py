@@ -11,14 +11,26 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from robosoccer.cli import bench, calibrate, export, play, replay, router, strategy, tournament, watch
+from robosoccer.cli import (
+    bench,
+    calibrate,
+    evaluate,
+    export,
+    play,
+    replay,
+    router,
+    strategy,
+    tournament,
+    train,
+    watch,
+)
 from robosoccer.cli.types import OneLineParser
 from robosoccer.config import ConfigError
 from robosoccer.record import RecordError
 from robosoccer.transport.config import LinkError
 from strategies import StrategyError
 
-SUBCOMMANDS = (calibrate, bench, play, strategy, router, watch, replay, export, tournament)
+SUBCOMMANDS = (calibrate, bench, play, strategy, router, watch, replay, export, tournament, train, evaluate)
 """The subcommand modules, in ``--help`` order; each has ``add_parser(sub)`` and ``run(args) -> int``."""
 
 

@@ -82,6 +82,16 @@ def seed(text: str) -> int:
     return _integer(text, SEED_RANGE)
 
 
+def minutes(text: str) -> float:
+    """Wall-clock minutes in (0, 1440]: ``train --minutes``."""
+    return _number(text, Range(0.0, DAY_S / 60.0, "min", open_low=True))
+
+
+def count(text: str) -> int:
+    """A count in 1..10**12: ``train --steps``, ``evaluate --episodes``."""
+    return _integer(text, Range(1, 10**12))
+
+
 def robot_number(text: str) -> int:
     """A robot number in 0..10 (`MAX_ROBOT_NUMBER`; 0 keeps goal): ``strategy --robot``."""
     return _integer(text, Range(0, MAX_ROBOT_NUMBER))

@@ -229,6 +229,10 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
     def action_space(self, agent: str) -> spaces.Space[Any]:
         return self.action_spaces[agent]
 
+    def agent_team(self, agent: str) -> Team:
+        """The team of ``agent`` (KeyError for an unknown agent)."""
+        return self._agent_team[agent]
+
     # -- episode --------------------------------------------------------------------------
 
     def reset(
@@ -362,10 +366,10 @@ class SoccerEnv(ParallelEnv[str, NDArray[np.float32], Any], EzPickle):  # type: 
         if not self.reward_spec.ball_approach:
             return {}
         sim = self.match.sim
-        offsets = sim.pose[:, :2] - sim.ball_position[0]
-        distances = np.hypot(offsets[:, 0], offsets[:, 1]).tolist()
+        bx, by = sim.ball_position[0].tolist()
         nearest: dict[Team, float] = {}
-        for team, distance in zip(self._robot_teams, distances, strict=True):
+        for team, (x, y, _) in zip(self._robot_teams, sim.pose.tolist(), strict=True):
+            distance = math.hypot(x - bx, y - by)
             if distance < nearest.get(team, math.inf):
                 nearest[team] = distance
         return nearest

@@ -27,9 +27,11 @@ HANG_MIN_S: Final = 1.0
 
 
 def is_baseline(spec: str) -> bool:
-    """Whether ``spec`` names a registered strategy (``team``, ``chaser``, ``idle``): the
-    project's own code, always called in process."""
-    return spec in strategies.REGISTRY
+    """Whether ``spec`` names a registered strategy (``team``, ``chaser``, ``idle``) or a
+    trained policy (``policy:FILE``): the project's own code, always called in process. A
+    policy file is data, read by `robosoccer.learn.policy_file` without unpickling anything
+    (``torch.load(weights_only=True)``), so it runs no stranger's code."""
+    return spec in strategies.REGISTRY or spec.startswith(strategies.POLICY_PREFIX)
 
 
 @dataclass(frozen=True, slots=True)

@@ -28,6 +28,8 @@ def add_parser(sub: Subparsers) -> None:
     evaluate.add_argument("--episodes", type=types.count, default=30, metavar="N",
                           help="episodes to play (default 30)")
     evaluate.add_argument("--seed", type=types.seed, default=0, help="episode i is seeded seed + i (default 0)")
+    evaluate.add_argument("--deterministic", action="store_true",
+                          help="play the mean of the policy's Gaussian instead of sampling it (as trained)")
     add_json(evaluate, "print the result as one JSON object on stdout")
     evaluate.set_defaults(run=run)
 
@@ -43,13 +45,15 @@ def run(args: argparse.Namespace) -> int:
     from robosoccer.learn.evaluate import evaluate
 
     with config_errors():
-        result = evaluate(args.policy, args.scenario, episodes=args.episodes, seed=args.seed)
+        result = evaluate(args.policy, args.scenario, episodes=args.episodes, seed=args.seed,
+                          deterministic=args.deterministic)
     if args.json:
         json.dump(result.to_json(), sys.stdout)
         sys.stdout.write("\n")
     else:
         ends = ", ".join(f"{end} {count}" for end, count in result.ends.items())
-        print(f"{result.policy} on {result.scenario}, {result.episodes} episodes from seed {result.seed}: "
+        mode = " (deterministic)" if result.deterministic else ""
+        print(f"{result.policy}{mode} on {result.scenario}, {result.episodes} episodes from seed {result.seed}: "
               f"score rate {result.score_rate:.2f}, mean return {result.mean_return:.3f}, mean length "
               f"{result.mean_length:.1f} steps ({result.mean_seconds:.1f} s); ends: {ends}")
     return 0

@@ -1,11 +1,11 @@
 """`evaluate`: a policy (or random actions) over seeded episodes of a scenario.
 
 Episode ``i`` is ``reset(seed=seed + i)``, so the same seed gives every policy the same starts.
-A policy acts deterministically (the mean of its Gaussian, `robosoccer.learn.policy.Policy`) for
-every learner of the scenario; ``"random"`` samples the box uniformly, from generators seeded
-from ``seed``. The result: the score rate (fraction of episodes in which the learning team
-scored), the mean return of the learning team, the mean episode length (steps and simulated
-seconds) and how the episodes ended.
+A policy samples its Gaussian (as trained; ``deterministic``: its mean,
+`robosoccer.learn.policy.Policy`) for every learner of the scenario; ``"random"`` samples the
+box uniformly; the draws come from one generator seeded from ``seed``. The result: the score
+rate (fraction of episodes in which the learning team scored), the mean return of the learning
+team, the mean episode length (steps and simulated seconds) and how the episodes ended.
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ class EvaluationResult:
 
     policy: str
     scenario: str
+    deterministic: bool
     episodes: int
     seed: int
     score_rate: float
@@ -49,7 +50,9 @@ class EvaluationResult:
         return table
 
 
-def evaluate(policy: str, scenario: str, *, episodes: int = 30, seed: int = 0) -> EvaluationResult:
+def evaluate(
+    policy: str, scenario: str, *, episodes: int = 30, seed: int = 0, deterministic: bool = False
+) -> EvaluationResult:
     """Play ``episodes`` of ``scenario`` with ``policy`` (a policy.zip path or ``"random"``)."""
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes!r}")
@@ -60,8 +63,8 @@ def evaluate(policy: str, scenario: str, *, episodes: int = 30, seed: int = 0) -
     agents = env.possible_agents
     team = env.agent_team(agents[0]).value
     act: Callable[[NDArray[np.float32]], NDArray[np.float32]]
+    rng = np.random.default_rng(seed)
     if policy == RANDOM:
-        rng = np.random.default_rng(seed)
 
         def act(observations: NDArray[np.float32]) -> NDArray[np.float32]:
             return rng.uniform(-1.0, 1.0, size=(len(observations), 5)).astype(np.float32)
@@ -74,7 +77,9 @@ def evaluate(policy: str, scenario: str, *, episodes: int = 30, seed: int = 0) -
                 f"{policy}: trained on {loaded.size} observations ({loaded.meta.team_size} a side), "
                 f"{config.name} gives {env.observation_layout.size}"
             )
-        act = loaded.act
+
+        def act(observations: NDArray[np.float32]) -> NDArray[np.float32]:
+            return loaded.act(observations, None if deterministic else rng)
     scored = 0
     returns: list[float] = []
     lengths: list[int] = []
@@ -96,7 +101,8 @@ def evaluate(policy: str, scenario: str, *, episodes: int = 30, seed: int = 0) -
         ends[str(last["end"])] += 1
     env.close()
     return EvaluationResult(
-        policy=policy, scenario=scenario, episodes=episodes, seed=seed, score_rate=scored / episodes,
+        policy=policy, scenario=scenario, deterministic=deterministic and policy != RANDOM, episodes=episodes,
+        seed=seed, score_rate=scored / episodes,
         mean_return=float(np.mean(returns)), mean_length=float(np.mean(lengths)),
         mean_seconds=float(np.mean(seconds)), ends=dict(sorted(ends.items())),
     )

@@ -5,14 +5,15 @@ A zip with two members, read without unpickling anything foreign:
 ``policy.json``
     `PolicyMeta`: the format tag, the scenario, the team size, pitch length and half duration
     the observations were scaled for, the decision rate, the observation field names, the
-    actor's hidden layer sizes and activation, the range each observation field took in
-    training (``observed_low`` / ``observed_high``), and the training steps.
+    actor's hidden layer sizes and activation, the log standard deviation of its Gaussian per
+    box number (``log_std``), the range each observation field took in training
+    (``observed_low`` / ``observed_high``), and the training steps.
 ``weights.pt``
     the actor's `torch.nn.Sequential` state dict (Linear, activation, …, Linear to the five box
     numbers), loaded with ``torch.load(weights_only=True)``.
 
-The actor is the mean of PPO's Gaussian: its output, clipped into [−1, 1], is the deterministic
-box action (`robosoccer.env.action.BoxActions`).
+The actor is the mean of PPO's Gaussian, ``log_std`` its spread: a sample (or, deterministic,
+the mean), clipped into [−1, 1], is the box action (`robosoccer.env.action.BoxActions`).
 """
 
 from __future__ import annotations
@@ -51,6 +52,8 @@ class PolicyMeta:
     observation_fields: tuple[str, ...]
     hidden: tuple[int, ...]
     activation: str
+    log_std: tuple[float, ...]
+    """The Gaussian's log standard deviation per box number."""
     observed_low: tuple[float, ...]
     observed_high: tuple[float, ...]
     steps: int

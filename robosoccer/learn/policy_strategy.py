@@ -6,9 +6,10 @@
 zenoh it is a main controller like any other (``robosoccer strategy --cyan policy:…``).
 
 Each decision builds the observation the env builds (`robosoccer.env.observation.ObservationLayout`
-of the robot's `Sense`, the same team frame and scaling) and runs the actor on one CPU thread
-(`robosoccer.learn.policy.Policy`, about a tenth of a millisecond). Where a match differs from
-the scenario it was trained in:
+of the robot's `Sense`, the same team frame and scaling) and samples the policy's Gaussian, as
+it was trained, from the robot's own seeded generator (the ``rng`` of `reset`: the match's, so
+a seed repeats the match), on one CPU thread (`robosoccer.learn.policy.Policy`, well under a
+millisecond). Where a match differs from the scenario it was trained in:
 
 - each observation field is clipped into the range it took in training (a referee mode, a clock
   or a score the policy never saw shows as the nearest it did see);
@@ -56,9 +57,10 @@ class PolicyStrategy:
         self.every = 1
         self.count = 0
         self.command: Command = STOP
+        self.rng: np.random.Generator | None = None
 
     def reset(self, info: MatchInfo, rng: np.random.Generator) -> None:
-        del rng  # the actor is deterministic
+        self.rng = rng
         meta = self.policy.meta
         if info.team_size != meta.team_size:
             raise ValueError(
@@ -77,7 +79,7 @@ class PolicyStrategy:
             self.command = STOP
             return STOP
         if self.count % self.every == 0:
-            action = self.policy.act(layout.rows([sense]), seen_range=True)[0]
+            action = self.policy.act(layout.rows([sense]), self.rng, seen_range=True)[0]
             self.command, _ = self.actions.decode(action)
         self.count += 1
         return self.command

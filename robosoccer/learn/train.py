@@ -50,17 +50,21 @@ PPO_SETTINGS: dict[str, Any] = {
     "batch_size": 256,
     "n_epochs": 10,
     "learning_rate": 3e-4,
-    "gamma": 0.99,
+    "gamma": 0.995,
     "gae_lambda": 0.95,
     "clip_range": 0.2,
     "ent_coef": 0.0,
 }
-"""PPO's settings besides the rollout (SB3's defaults, batch 256 for a 2,048-step rollout)."""
+"""PPO's settings besides the rollout: SB3's defaults, but batch 256 for a 2,048-step rollout
+and a discount for 25 decisions a second (a horizon of 1 / (1 − γ) = 200 decisions, 8 s)."""
 START_ACTION = (-0.4, 0.0, 0.0, 0.5, -1.0)
 """The box action the actor starts from (its output layer's bias; SB3 draws the weights near 0):
-state 1, straight ahead, half speed, handler on, no kick. PPO's own start, every number 0, is
-state 2 — rotating on the spot — and kicking half the time: it explores by spinning and kicking,
-and every kick near the ball takes the simulation's slower period-by-period path."""
+state 1, straight ahead, half speed, handler on, no kick (a kick, ``a[4] > 0``, one step in 50
+under the starting noise). PPO's own start, every number 0, is state 2 — rotating on the spot —
+with a kick half the time: it explores by spinning, and every kick near the ball takes the
+simulation's slower period-by-period path. Measured on academy/empty_goal, 8 minutes each: a
+start at −1 reached a score rate of 0.28 (sampled), at −0.6 or −0.2 0.06. The kick is a hinge
+(nothing for ``a[4] ≤ 0``), so such a policy's mean may never kick: it scores when sampled."""
 LOG_STD_INIT = -0.5
 """The Gaussian's starting log standard deviation (std 0.61 in box units; SB3's default is 0)."""
 HIDDEN = (64, 64)
@@ -242,6 +246,7 @@ def train(
             observation_fields=tuple(f.name for f in layout.fields),
             hidden=HIDDEN,
             activation=ACTIVATION,
+            log_std=tuple(float(v) for v in policy.log_std.detach().numpy()),
             observed_low=tuple(float(v) for v in (low if seen else layout.low)),
             observed_high=tuple(float(v) for v in (high if seen else layout.high)),
             steps=done,

@@ -43,7 +43,7 @@ def random_policy(path: Path, scenario: str = "academy/empty_goal", seed: int = 
     meta = PolicyMeta(
         scenario=scenario, team_size=env.config.players, pitch_length=env.config.pitch_spec().length,
         half_duration=env.config.rules.half_duration, decision_hz=env.config.rates.decision_hz,
-        observation_fields=tuple(f.name for f in layout.fields), hidden=(16,), activation="tanh",
+        observation_fields=tuple(f.name for f in layout.fields), hidden=(16,), activation="tanh", log_std=(-1.0,) * 5,
         observed_low=tuple(float(v) for v in layout.low), observed_high=tuple(float(v) for v in layout.high), steps=0,
     )
     save_policy(path, actor, meta)

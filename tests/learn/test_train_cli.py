@@ -28,7 +28,7 @@ def test_train_then_evaluate_then_play_the_policy(tmp_path: Path) -> None:
     assert evaluated.returncode == 0, evaluated.stderr
     report = json.loads(evaluated.stdout)
     assert report["episodes"] == 2 and 0.0 <= report["score_rate"] <= 1.0
-    assert 1 <= report["mean_length"] <= 150 and sum(report["ends"].values()) == 2
+    assert 1 <= report["mean_length"] <= 375 and sum(report["ends"].values()) == 2
     assert {"mean_return", "mean_seconds"} <= set(report)
 
     played = robosoccer("play", "1v1", "--cyan", f"policy:{out / 'policy.zip'}", "--transport", "local",

@@ -27,9 +27,9 @@ def test_two_learners_two_copies_four_entries_and_a_truncated_end() -> None:
         steps += 1
         if dones.any():
             break
-    assert dones.all() and steps == 150  # standing still: both copies reach the 15 s limit together
+    assert dones.all() and steps == 375  # standing still: both copies reach the 15 s limit together (25 Hz)
     assert all(info["TimeLimit.truncated"] for info in infos)
-    assert infos[0]["episode"]["l"] == 150 and "episode" not in infos[1]
+    assert infos[0]["episode"]["l"] == 375 and "episode" not in infos[1]
     assert infos[0]["terminal_observation"].shape == observations[0].shape
     assert [e.end for e in vec.episodes] == ["time_limit", "time_limit"]
     assert not np.array_equal(infos[0]["terminal_observation"], observations[0])  # the next episode began

@@ -49,14 +49,16 @@ ROLLOUT = 256
 PPO_SETTINGS: dict[str, Any] = {
     "batch_size": 256,
     "n_epochs": 10,
-    "learning_rate": 3e-4,
+    "learning_rate": 1e-3,
     "gamma": 0.995,
     "gae_lambda": 0.95,
     "clip_range": 0.2,
     "ent_coef": 0.0,
 }
-"""PPO's settings besides the rollout: SB3's defaults, but batch 256 for a 2,048-step rollout
-and a discount for 25 decisions a second (a horizon of 1 / (1 − γ) = 200 decisions, 8 s)."""
+"""PPO's settings besides the rollout: SB3's defaults, but batch 256 for a 2,048-step rollout,
+a discount for 25 decisions a second (a horizon of 1 / (1 − γ) = 200 decisions, 8 s) and a
+learning rate of 1e-3 (8 minutes on academy/empty_goal, seed 0, 30 evaluation episodes: score
+rate 0.33, against 0.20 at SB3's 3e-4)."""
 START_ACTION = (-0.4, 0.0, 0.0, 0.5, -1.0)
 """The box action the actor starts from (its output layer's bias; SB3 draws the weights near 0):
 state 1, straight ahead, half speed, handler on, no kick (a kick, ``a[4] > 0``, one step in 50

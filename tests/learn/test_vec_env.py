@@ -7,6 +7,7 @@ import pytest
 from learn_kit import needs_rl
 
 from robosoccer.env import parallel_env
+from robosoccer.match_config import load_match
 
 pytestmark = needs_rl
 STAND = np.array([-1.0, 0.0, -1.0, -1.0, -1.0], dtype=np.float32)
@@ -15,10 +16,13 @@ STAND = np.array([-1.0, 0.0, -1.0, -1.0, -1.0], dtype=np.float32)
 def test_two_learners_two_copies_four_entries_and_a_truncated_end() -> None:
     from robosoccer.learn.vec_env import MatchesVecEnv
 
-    vec = MatchesVecEnv(lambda: parallel_env(match="academy/pass_and_shoot", action_format="box"), 2, seed=7)
+    # Standing still, the keeper may come out and challenge cyan_1 for the ball; with the lock rule
+    # that is a stuck game after 5 s, an early "stopped" end. Lock off: both copies run to 15 s.
+    config = load_match("academy/pass_and_shoot", rules={"lock_time": 1000.0})
+    vec = MatchesVecEnv(lambda: parallel_env(match=config, action_format="box"), 2, seed=7)
     assert vec.num_envs == 4 and vec.agents == ["cyan_0", "cyan_1"]
     first = vec.reset()
-    again = MatchesVecEnv(lambda: parallel_env(match="academy/pass_and_shoot", action_format="box"), 2, seed=7)
+    again = MatchesVecEnv(lambda: parallel_env(match=config, action_format="box"), 2, seed=7)
     assert np.array_equal(first, again.reset())  # seeded
     steps = 0
     while True:

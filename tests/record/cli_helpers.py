@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -29,6 +30,14 @@ def robosoccer(*args: str, cwd: Path, timeout: float = 120, **kwargs: Any) -> su
         check=False,
         **kwargs,
     )
+
+
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    # A shell that starts the suite in the background (``.ci/run &``) ignores SIGINT; a child
+    # inherits an ignored signal through exec, and Python then installs no Ctrl-C handler, so the
+    # Ctrl-C tests would send a signal nobody hears. Handled here, it is back at its default in
+    # every child.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def start(*args: str, cwd: Path, **kwargs: Any) -> subprocess.Popen[str]:
